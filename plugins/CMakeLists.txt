@@ -1,0 +1,8 @@
+add_subdirectory(development/none)
+add_subdirectory(development/growth)
+add_subdirectory(development/motion_range)
+add_subdirectory(fitness/forward_distance)
+add_subdirectory(physics/ode)
+if(MORPHODEV_WITH_SIMBODY)
+  add_subdirectory(physics/simbody)
+endif()
