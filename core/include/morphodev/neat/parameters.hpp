@@ -1,0 +1,184 @@
+#pragma once
+
+/// @file
+/// Every NEAT parameter, in snake_case, with the study's MultiNEAT values (REFERENCE.md,
+/// "Learning") as defaults. Set from an experiment's `neat` object; unknown keys are errors.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace morphodev::neat {
+
+/// Activation function of a neuron.
+enum class Activation {
+  /// 1 / (1 + exp(-slope x)), in [0, 1] (the study's, slope 1).
+  unsigned_sigmoid,
+  /// 2 / (1 + exp(-slope x)) - 1, in [-1, 1].
+  signed_sigmoid,
+  /// tanh(slope x), in [-1, 1].
+  tanh,
+  /// slope x.
+  linear,
+  /// max(0, slope x).
+  relu,
+};
+
+/// The name used in JSON ("unsigned_sigmoid", ...).
+const char* activation_name(Activation activation);
+/// The activation called `name`; throws std::invalid_argument for an unknown name.
+Activation activation_from_name(const std::string& name);
+
+/// Every NEAT parameter. Names follow MultiNEAT's (CamelCase -> snake_case, "Treshold" spelt
+/// "threshold"); defaults are the study's values (REFERENCE.md) or, where the study is silent,
+/// MultiNEAT's defaults.
+struct NeatParameters {
+  // ---- population and speciation ----
+  /// Individuals per generation.
+  int population_size = 50;
+  /// Adjust compat_threshold so that the number of species stays in [min_species, max_species].
+  bool dynamic_compatibility = true;
+  /// Fewer species than this lowers the threshold (dynamic compatibility).
+  int min_species = 2;
+  /// More species than this raises the threshold (dynamic compatibility).
+  int max_species = 7;
+  /// Keep the innovation database for the whole run (otherwise it is cleared every generation).
+  bool innovations_forever = true;
+  /// Initial compatibility threshold: a genome joins the first species whose representative is
+  /// closer than this.
+  double compat_threshold = 2.0;
+  /// Step by which the dynamic threshold is raised or lowered.
+  double compat_threshold_modifier = 0.1;
+  /// Lowest value the dynamic threshold may take.
+  double min_compat_threshold = 0.2;
+  /// Highest value the dynamic threshold may take.
+  double max_compat_threshold = 1000.0;
+  /// The dynamic threshold is changed every this many generations.
+  int compat_threshold_change_interval = 1;
+
+  // ---- compatibility distance ----
+  /// Weight of excess link genes.
+  double excess_coeff = 1.0;
+  /// Weight of disjoint link genes.
+  double disjoint_coeff = 1.0;
+  /// Weight of the mean absolute weight difference of matching links.
+  double weight_diff_coeff = 2.0;
+  /// Weight of the mean absolute bias difference of matching neurons.
+  double bias_diff_coeff = 2.0;
+  /// Divide excess and disjoint counts by the larger genome's number of links (MultiNEAT's
+  /// NormalizeGenomeSize).
+  bool normalize_genome_size = false;
+
+  // ---- species ageing ----
+  /// Species younger than this (in generations) get young_age_fitness_boost.
+  int young_age_threshold = 5;
+  /// Fitness multiplier of young species (1 = none).
+  double young_age_fitness_boost = 1.0;
+  /// A species that has not improved for more than this many generations gets no offspring
+  /// (unless it holds the population's best individual).
+  int species_dropoff_age = 50;
+  /// A species' best must exceed its previous best by more than this to count as improvement.
+  double stagnation_delta = 0.0;
+  /// Species older than this get old_age_penalty.
+  int old_age_threshold = 30;
+  /// Fitness multiplier of old species (1 = none).
+  double old_age_penalty = 1.0;
+  /// Every this many generations the worst species older than kill_worst_age is removed
+  /// (0 = never).
+  int kill_worst_species_each = 20;
+  /// Minimum age of a species to be killed as the worst.
+  int kill_worst_age = 40;
+
+  // ---- reproduction ----
+  /// Fraction of each species (the best) allowed to be parents.
+  double survival_rate = 0.3;
+  /// Probability that an offspring is made by crossover (else by mutation of one parent).
+  double crossover_rate = 0.6;
+  /// Probability that a crossover is multipoint (else averaging).
+  double multipoint_crossover_rate = 0.5;
+  /// Probability that the second parent comes from another species.
+  double interspecies_crossover_rate = 0.001;
+  /// Probability that an offspring of crossover is also mutated.
+  double overall_mutation_rate = 0.1;
+  /// Parent selection by fitness-proportional roulette instead of tournament.
+  bool roulette_wheel_selection = false;
+  /// Contestants per tournament (drawn with replacement from the survivors).
+  int tournament_size = 4;
+  /// Fraction of each species copied unchanged (rounded up; at least the champion).
+  double elite_fraction = 0.02;
+  /// Probability that a link gene disabled in either parent is disabled in the child.
+  double disabled_gene_inherit_prob = 0.75;
+
+  // ---- structural mutation ----
+  /// Relative probability of the add-link mutation.
+  double mutate_add_link_prob = 0.5;
+  /// Probability that an added link starts at the bias input.
+  double mutate_add_link_from_bias_prob = 0.0;
+  /// Relative probability of the remove-link mutation.
+  double mutate_rem_link_prob = 0.01;
+  /// Relative probability of the add-neuron (split a link) mutation.
+  double mutate_add_neuron_prob = 0.5;
+  /// Relative probability of removing a hidden neuron with one input and one output link.
+  double mutate_rem_simple_neuron_prob = 0.0;
+  /// Probability that an added link is recurrent (closes a cycle).
+  double recurrent_prob = 0.1;
+  /// Probability that a recurrent link is a self-loop.
+  double recurrent_loop_prob = 0.01;
+  /// Attempts to find a new link before add-link gives up.
+  int link_tries = 32;
+  /// Attempts to find a link to split before add-neuron gives up.
+  int neuron_tries = 64;
+  /// Recurrent links may be split by add-neuron.
+  bool split_recurrent = true;
+  /// Self-loops may be split by add-neuron.
+  bool split_looped_recurrent = true;
+
+  // ---- weight and bias mutation ----
+  /// Relative probability of the weight mutation.
+  double mutate_weights_prob = 0.5;
+  /// Probability that a weight mutation replaces weights instead of perturbing them.
+  double mutate_weights_severe_prob = 0.1;
+  /// Per-link probability that a weight mutation touches the link.
+  double weight_mutation_rate = 0.9;
+  /// A perturbation adds uniform(-p, p) with p = this.
+  double weight_mutation_max_power = 1.0;
+  /// A replacement draws uniform(-p, p) with p = this.
+  double weight_replacement_max_power = 1.0;
+  /// Weights are clamped to [-max_weight, max_weight].
+  double max_weight = 10.0;
+  /// Initial genomes draw their weights uniformly in [-init_weight_range, init_weight_range].
+  double init_weight_range = 1.0;
+  /// Relative probability of the neuron bias mutation.
+  double mutate_neuron_biases_prob = 0.1;
+  /// Per-neuron probability that a bias mutation touches the neuron.
+  double bias_mutation_rate = 0.5;
+  /// A bias perturbation adds uniform(-p, p) with p = this.
+  double bias_mutation_max_power = 1.0;
+  /// Lowest neuron bias.
+  double min_neuron_bias = -10.0;
+  /// Highest neuron bias.
+  double max_neuron_bias = 10.0;
+  /// Initial genomes' neuron biases are uniform in [-init_bias_range, init_bias_range].
+  double init_bias_range = 0.0;
+
+  // ---- neurons ----
+  /// Activation function of hidden neurons.
+  Activation hidden_activation = Activation::unsigned_sigmoid;
+  /// Activation function of output neurons.
+  Activation output_activation = Activation::unsigned_sigmoid;
+  /// Slope of every activation function.
+  double activation_slope = 1.0;
+
+  /// Reads a `neat` object: every key optional (default), unknown keys and wrong types/ranges
+  /// are errors. Checks cross-field constraints too (min_species <= max_species, ...).
+  /// @throws morphodev::InputError with file and pointer (pointer = base_pointer + "/key").
+  static NeatParameters from_json(const nlohmann::json& object, const std::string& file,
+                                  const std::string& base_pointer);
+  /// All parameters, defaults included (for the resolved experiment.json).
+  nlohmann::json to_json() const;
+  /// Checks ranges and cross-field constraints of parameters set in code.
+  /// @throws morphodev::InputError naming the first offending parameter (file empty).
+  void validate() const;
+};
+
+}  // namespace morphodev::neat
