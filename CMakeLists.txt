@@ -35,6 +35,11 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+
+# The program and every plugin, without the tests: what `tools/run` builds.
+get_property(MORPHODEV_ALL_PLUGINS GLOBAL PROPERTY MORPHODEV_PLUGIN_TARGETS)
+add_custom_target(morphodev_runtime DEPENDS morphodev ${MORPHODEV_ALL_PLUGINS})
+
 if(MORPHODEV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

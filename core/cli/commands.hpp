@@ -4,7 +4,10 @@
 /// The subcommands of the morphodev program, one file each. Each add_* function declares its
 /// subcommand and, when it is chosen, sets the action that main() runs.
 
+#include <filesystem>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +30,10 @@ void add_robustness_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
 /// `morphodev bench neat|physics ...`
 void add_bench_command(CLI::App& app, Action& action);
+
+/// Runs the analysis of a results folder (what `morphodev analyze DIR ARGS...` does); returns
+/// the exit code.
+int run_analysis(const std::filesystem::path& results, const std::vector<std::string>& arguments);
 
 /// `morphodev bench neat TASK ...`, under the bench subcommand.
 void add_bench_neat_command(CLI::App& bench, Action& action);

@@ -1,0 +1,68 @@
+#include <iostream>
+
+#include "commands.hpp"
+#include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/runner.hpp"
+#include "morphodev/io/json_file.hpp"
+#include "morphodev/plugin_registry.hpp"
+
+namespace morphodev::cli {
+
+namespace {
+
+struct RunArguments {
+  std::string file;
+  RunOptions options;
+  int runs = 0;
+  int only_run = 0;
+  bool quiet = false;
+  bool analyze = false;
+};
+
+int run(const RunArguments& arguments) {
+  const PluginRegistry& plugins = PluginRegistry::instance();
+  RunOptions options = arguments.options;
+  if (arguments.runs > 0) options.runs = arguments.runs;
+  if (arguments.only_run > 0) options.only_run = arguments.only_run;
+  options.progress = !arguments.quiet;
+  const nlohmann::json document = read_json_file(arguments.file);
+  std::vector<ExperimentSummary> summaries;
+  std::filesystem::path out;
+  if (detect_file_kind(document) == FileKind::kSuite) {
+    const SuiteConfig suite = load_suite(arguments.file, plugins);
+    out = options.out.empty() ? suite.output : options.out;
+    summaries = run_suite(suite, plugins, options);
+  } else {
+    const ExperimentConfig experiment = load_experiment(arguments.file, plugins);
+    out = options.out.empty() ? experiment.output : options.out;
+    summaries.push_back(run_experiment(experiment, plugins, options));
+  }
+  std::cout << "\nFinal-generation best fitness per condition:\n"
+            << final_fitness_table(summaries) << "\nResults in " << out.string() << "\n";
+  if (arguments.analyze) return run_analysis(out, {});
+  std::cout << "Statistics and figures: morphodev analyze " << out.string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& action) {
+  auto arguments = std::make_shared<RunArguments>();
+  CLI::App* command = app.add_subcommand("run", "Run an experiment or a suite");
+  command->add_option("file", arguments->file, "Experiment or suite JSON file")->required();
+  command->add_option("--out", arguments->options.out, "Output folder (default: the file's)");
+  command->add_option("--threads", arguments->options.threads, "Worker threads (default: all)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--runs", arguments->runs, "Override the number of runs")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--only-run", arguments->only_run, "Run only run K (1-based)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--resume", arguments->options.resume, "Continue from the checkpoints");
+  command->add_flag("--force", arguments->options.force, "Overwrite an existing output folder");
+  command->add_flag("--quiet", arguments->quiet, "No progress output");
+  command->add_flag("--analyze", arguments->analyze,
+                    "Afterwards, write the statistics and figures (morphodev analyze)");
+  command->callback([arguments, &action] { action = [arguments] { return run(*arguments); }; });
+}
+
+}  // namespace morphodev::cli

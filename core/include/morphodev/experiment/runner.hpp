@@ -1,0 +1,75 @@
+#pragma once
+
+/// @file
+/// Running experiments and suites: runs x generations, results on disk, checkpoints, resume.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "morphodev/experiment/config.hpp"
+#include "morphodev/plugin_registry.hpp"
+
+namespace morphodev {
+
+/// How to run, from the command line.
+struct RunOptions {
+  /// Output folder; empty: the experiment's own `output`.
+  std::filesystem::path out;
+  /// Worker threads; 0: every core.
+  int threads = 0;
+  /// Overrides the experiment's number of runs.
+  std::optional<int> runs;
+  /// Runs only this run (1-based), for job arrays.
+  std::optional<int> only_run;
+  /// Continues from the checkpoints in an existing output folder.
+  bool resume = false;
+  /// Deletes an existing output folder first.
+  bool force = false;
+  /// Progress on stderr: a live line on a terminal, plain lines otherwise; false for silence.
+  bool progress = true;
+};
+
+/// The outcome of one run, as in summary.csv.
+struct RunSummary {
+  /// 1-based run number.
+  int run = 0;
+  /// The run's seed.
+  std::uint64_t seed = 0;
+  /// Best fitness of the last generation.
+  double final_best = 0.0;
+  /// Best fitness of any generation.
+  double best_ever = 0.0;
+  /// Generation where best_ever was found.
+  int generation_of_best_ever = 0;
+};
+
+/// The outcome of one experiment.
+struct ExperimentSummary {
+  /// The experiment's name.
+  std::string name;
+  /// Its output folder.
+  std::filesystem::path out;
+  /// Completed runs, by run number.
+  std::vector<RunSummary> runs;
+};
+
+/// The seed of run number `run` (1-based) of an experiment with seed `seed`.
+std::uint64_t run_seed(std::uint64_t seed, int run);
+
+/// Runs an experiment (every run, or the chosen one) into its output folder.
+/// @throws InputError when the output folder exists without resume/force, or resume meets a
+/// different experiment.
+ExperimentSummary run_experiment(const ExperimentConfig& config, const PluginRegistry& plugins,
+                                 const RunOptions& options);
+
+/// Runs every experiment of a suite into <out>/<experiment name>.
+std::vector<ExperimentSummary> run_suite(const SuiteConfig& suite, const PluginRegistry& plugins,
+                                         const RunOptions& options);
+
+/// A short table of final-generation best fitness per experiment (median, quartiles, runs).
+std::string final_fitness_table(const std::vector<ExperimentSummary>& experiments);
+
+}  // namespace morphodev

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace morphodev {
+
+/// Progress of a long job on stderr: a live status line on a terminal, a plain log line now
+/// and then otherwise, nothing when disabled.
+class Progress {
+ public:
+  /// Detects whether stderr is a terminal.
+  explicit Progress(bool enabled);
+  ~Progress();
+
+  /// Reports the state after a generation.
+  void generation(const std::string& experiment, int run, int runs, int generation,
+                  int generations, double best_so_far, double evaluations_per_second,
+                  double seconds_left);
+  /// Reports a finished run.
+  void run_done(const std::string& experiment, int run, int runs, double final_best,
+                double best_ever);
+  /// Prints a message on its own line.
+  void message(const std::string& text);
+
+ private:
+  void clear_line();
+  bool enabled_;
+  bool terminal_;
+  bool line_open_ = false;
+  std::chrono::steady_clock::time_point last_log_;
+};
+
+}  // namespace morphodev

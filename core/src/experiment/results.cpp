@@ -1,0 +1,77 @@
+#include "morphodev/experiment/results.hpp"
+
+#include <algorithm>
+
+#include "morphodev/io/json_file.hpp"
+
+namespace morphodev {
+
+namespace fs = std::filesystem;
+
+Champion read_champion(const fs::path& file) {
+  const nlohmann::json document = read_json_file(file);
+  Champion champion;
+  champion.file = file;
+  if (document.is_object() && document.contains("genome")) {
+    champion.genome = neat::Genome::from_json(document.at("genome"));
+    champion.fitness = document.value("fitness", 0.0);
+    champion.generation = document.value("generation", 0);
+    champion.run = document.value("run", 0);
+  } else {
+    champion.genome = neat::Genome::from_json(document);
+  }
+  return champion;
+}
+
+bool is_experiment_results(const fs::path& folder) {
+  return fs::is_regular_file(folder / "experiment.json") &&
+         (fs::exists(folder / "summary.csv") || !run_folders(folder).empty());
+}
+
+std::vector<fs::path> experiment_results_in(const fs::path& suite) {
+  std::vector<fs::path> folders;
+  if (!fs::is_directory(suite)) return folders;
+  for (const fs::directory_entry& entry : fs::directory_iterator(suite)) {
+    if (entry.is_directory() && is_experiment_results(entry.path())) {
+      folders.push_back(entry.path());
+    }
+  }
+  std::sort(folders.begin(), folders.end());
+  return folders;
+}
+
+std::vector<fs::path> run_folders(const fs::path& experiment) {
+  std::vector<fs::path> folders;
+  if (!fs::is_directory(experiment)) return folders;
+  for (const fs::directory_entry& entry : fs::directory_iterator(experiment)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && name.rfind("run-", 0) == 0) folders.push_back(entry.path());
+  }
+  std::sort(folders.begin(), folders.end());
+  return folders;
+}
+
+ExperimentConfig load_results_experiment(const fs::path& experiment,
+                                         const PluginRegistry& plugins) {
+  const fs::path file = experiment / "experiment.json";
+  nlohmann::json document = read_json_file(file);
+  std::vector<Problem> problems;
+  for (const char* key : {"physics", "development", "fitness"}) {
+    if (!document.contains(key) || !document[key].is_object()) continue;
+    nlohmann::json& choice = document[key];
+    if (!choice.contains("version")) continue;
+    const std::string recorded = choice["version"].get<std::string>();
+    const PluginInfo* info = plugins.find(choice.value("plugin", ""));
+    if (info != nullptr && info->version != recorded) {
+      problems.push_back({file.string(), std::string("/") + key + "/version",
+                          "these results were made with " + info->name + " " + recorded +
+                              ", the loaded plugin is " + info->version});
+    }
+    choice.erase("version");
+  }
+  if (!problems.empty()) throw InputError(problems);
+  document.erase("morphodev_version");
+  return parse_experiment(document, file, plugins);
+}
+
+}  // namespace morphodev

@@ -1,0 +1,334 @@
+#include "morphodev/experiment/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "csv_format.hpp"
+#include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/io/atomic_file.hpp"
+#include "morphodev/io/json_file.hpp"
+#include "morphodev/neat/population.hpp"
+#include "morphodev/version.hpp"
+#include "progress.hpp"
+
+namespace morphodev {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kCheckpointFile = "checkpoint.json";
+constexpr const char* kCheckpointFormat = "morphodev-checkpoint-1";
+
+std::string run_folder_name(int run) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "run-%02d", run);
+  return name;
+}
+
+/// The resolved experiment as written to OUT/experiment.json.
+nlohmann::json resolved_experiment(const ExperimentConfig& config, const PluginRegistry& plugins) {
+  nlohmann::json resolved = config.to_json();
+  for (const char* key : {"physics", "development", "fitness"}) {
+    const PluginInfo* info = plugins.find(resolved[key]["plugin"].get<std::string>());
+    if (info != nullptr) resolved[key]["version"] = info->version;
+  }
+  resolved["morphodev_version"] = kVersion;
+  return resolved;
+}
+
+std::string generations_header(const RobotModel& robot) {
+  std::string header =
+      "generation,best,mean,median,q25,q75,species,evaluations,best_neurons,best_links";
+  for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
+    header += "," + spec.name;
+  }
+  return header + ",failed_evaluations,wall_s";
+}
+
+std::string generation_row(const neat::GenerationStats& stats, const RobotModel& robot,
+                           const MorphologyParameters& morphology, int failed, double wall) {
+  std::ostringstream row;
+  row << stats.generation << ',' << format_double(stats.best) << ','
+      << format_double(stats.mean) << ',' << format_double(stats.median) << ','
+      << format_double(stats.q25) << ',' << format_double(stats.q75) << ',' << stats.species
+      << ',' << stats.evaluations << ',' << stats.best_neurons << ',' << stats.best_links;
+  for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
+    const auto it = morphology.find(spec.name);
+    row << ',' << format_double(it == morphology.end() ? spec.default_value : it->second);
+  }
+  char wall_text[32];
+  std::snprintf(wall_text, sizeof(wall_text), "%.3f", wall);
+  row << ',' << failed << ',' << wall_text;
+  return row.str();
+}
+
+void write_generations_csv(const fs::path& file, const std::string& header,
+                           const std::vector<std::string>& rows) {
+  std::string text = header + "\n";
+  for (const std::string& row : rows) text += row + "\n";
+  write_file_atomically(file, text);
+}
+
+void write_summary_csv(const fs::path& file, const std::vector<RunSummary>& runs) {
+  std::string text = "run,seed,final_best,best_ever,generation_of_best_ever\n";
+  for (const RunSummary& r : runs) {
+    text += std::to_string(r.run) + "," + std::to_string(r.seed) + "," +
+            format_double(r.final_best) + "," + format_double(r.best_ever) + "," +
+            std::to_string(r.generation_of_best_ever) + "\n";
+  }
+  write_file_atomically(file, text);
+}
+
+nlohmann::json champion_json(const neat::Population& population, int run, std::uint64_t seed) {
+  return nlohmann::json{{"fitness", population.best_ever_fitness()},
+                        {"generation", population.best_ever_generation()},
+                        {"run", run},
+                        {"seed", seed},
+                        {"genome", population.best_ever().to_json()}};
+}
+
+/// State of one run kept in its checkpoint, beside the population.
+struct RunState {
+  std::vector<std::string> rows;
+  double wall_seconds = 0.0;
+};
+
+RunSummary summary_of(const neat::Population& population, int run, std::uint64_t seed,
+                      double final_best) {
+  return RunSummary{run, seed, final_best, population.best_ever_fitness(),
+                    population.best_ever_generation()};
+}
+
+class RunRunner {
+ public:
+  RunRunner(const ExperimentConfig& config, const Evaluator& evaluator, const fs::path& out,
+            Progress& progress)
+      : config_(config), evaluator_(evaluator), out_(out), progress_(progress),
+        header_(generations_header(*config.robot)) {}
+
+  /// Runs (or resumes, or finds finished) one run; returns its summary.
+  RunSummary run(int run, int runs) {
+    const std::uint64_t seed = run_seed(config_.seed, run);
+    const fs::path folder = out_ / run_folder_name(run);
+    fs::create_directories(folder);
+    const fs::path checkpoint_file = folder / kCheckpointFile;
+    RunState state;
+    std::unique_ptr<neat::Population> population;
+    if (fs::exists(checkpoint_file)) {
+      const nlohmann::json checkpoint = read_json_file(checkpoint_file);
+      if (checkpoint.value("format", "") != kCheckpointFormat ||
+          checkpoint.value("seed", std::uint64_t{0}) != seed) {
+        throw InputError(checkpoint_file.string(), "/format",
+                         "not a checkpoint of this experiment's run " + std::to_string(run));
+      }
+      population = std::make_unique<neat::Population>(
+          neat::Population::restore(checkpoint.at("population")));
+      state.rows = checkpoint.at("rows").get<std::vector<std::string>>();
+      state.wall_seconds = checkpoint.at("wall_seconds").get<double>();
+    } else {
+      population = std::make_unique<neat::Population>(
+          config_.neat, 2, static_cast<int>(config_.robot->resolve({}).controlled.size()), seed);
+    }
+    double final_best = population->generation() > 0 ? last_best(state) : 0.0;
+    const auto run_start = std::chrono::steady_clock::now();
+    int evaluations_done = 0;
+    while (population->generation() < config_.generations) {
+      const auto generation_start = std::chrono::steady_clock::now();
+      const int generation = population->generation();
+      const MorphologyParameters morphology = evaluator_.morphology_at(generation);
+      const RobotInstance robot = evaluator_.robot_for(morphology);
+      const std::vector<neat::Genome>& genomes = population->genomes();
+      std::vector<EvaluationResult> results(genomes.size());
+      tbb::parallel_for(size_t{0}, genomes.size(), [&](size_t i) {
+        results[i] = evaluator_.evaluate(genomes[i], robot);
+      });
+      int failed = 0;
+      for (size_t i = 0; i < results.size(); ++i) {
+        population->set_fitness(i, results[i].fitness);
+        failed += results[i].sane ? 0 : 1;
+      }
+      const int best_before = population->best_ever_generation();
+      const double best_fitness_before = population->best_ever_fitness();
+      const neat::GenerationStats stats = population->epoch();
+      evaluations_done += static_cast<int>(results.size());
+      final_best = stats.best;
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                        generation_start)
+                              .count();
+      state.rows.push_back(generation_row(stats, *config_.robot, morphology, failed, wall));
+      state.wall_seconds += wall;
+      write_generations_csv(folder / "generations.csv", header_, state.rows);
+      if (generation == 0 || population->best_ever_generation() != best_before ||
+          population->best_ever_fitness() != best_fitness_before) {
+        write_file_atomically(folder / "champion.json",
+                              champion_json(*population, run, seed).dump(2) + "\n");
+      }
+      nlohmann::json checkpoint{{"format", kCheckpointFormat},
+                                {"run", run},
+                                {"seed", seed},
+                                {"generation", population->generation()},
+                                {"rows", state.rows},
+                                {"wall_seconds", state.wall_seconds},
+                                {"final_best", final_best},
+                                {"population", population->checkpoint()}};
+      write_file_atomically(checkpoint_file, checkpoint.dump());
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+      const double rate = elapsed > 0.0 ? evaluations_done / elapsed : 0.0;
+      const double evaluations_left =
+          static_cast<double>(genomes.size()) *
+          ((config_.generations - population->generation()) +
+           static_cast<double>(runs - run) * config_.generations);
+      progress_.generation(config_.name, run, runs, population->generation(),
+                           config_.generations, population->best_ever_fitness(), rate,
+                           rate > 0.0 ? evaluations_left / rate : -1.0);
+    }
+    return summary_of(*population, run, seed, final_best);
+  }
+
+ private:
+  static double last_best(const RunState& state) {
+    if (state.rows.empty()) return 0.0;
+    const std::string& row = state.rows.back();
+    const size_t first = row.find(',');
+    return std::stod(row.substr(first + 1, row.find(',', first + 1) - first - 1));
+  }
+
+  const ExperimentConfig& config_;
+  const Evaluator& evaluator_;
+  fs::path out_;
+  Progress& progress_;
+  std::string header_;
+};
+
+void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options) {
+  const fs::path experiment_file = out / "experiment.json";
+  const bool exists = fs::exists(out) && !fs::is_empty(out);
+  if (exists && options.force) {
+    fs::remove_all(out);
+  } else if (exists && options.resume) {
+    if (!fs::exists(experiment_file)) {
+      throw InputError(out.string(), "", "cannot resume: no experiment.json in this folder");
+    }
+    nlohmann::json previous = read_json_file(experiment_file);
+    if (previous != resolved) {
+      throw InputError(experiment_file.string(), "",
+                       "cannot resume: the experiment differs from the one that made this "
+                       "folder; use --force to start over or another --out");
+    }
+  } else if (exists) {
+    throw InputError(out.string(), "",
+                     "output folder exists and is not empty; use --resume to continue it or "
+                     "--force to overwrite it");
+  }
+  fs::create_directories(out);
+  write_file_atomically(experiment_file, resolved.dump(2) + "\n");
+}
+
+}  // namespace
+
+std::uint64_t run_seed(std::uint64_t seed, int run) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(run);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegistry& plugins,
+                                 const RunOptions& options) {
+  ExperimentConfig config = given;
+  if (options.runs) {
+    if (*options.runs < 1) throw InputError("", "--runs", "expected at least 1 run");
+    config.runs = *options.runs;
+  }
+  if (options.only_run && (*options.only_run < 1 || *options.only_run > config.runs)) {
+    throw InputError("", "--only-run",
+                     "expected a run between 1 and " + std::to_string(config.runs));
+  }
+  const fs::path out = options.out.empty() ? config.output : options.out;
+  const nlohmann::json resolved = resolved_experiment(config, plugins);
+  prepare_output(out, resolved, options);
+
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(threads));
+  Evaluator evaluator(config, plugins);
+  Progress progress(options.progress);
+  RunRunner runner(config, evaluator, out, progress);
+
+  ExperimentSummary summary{config.name, out, {}};
+  for (int run = 1; run <= config.runs; ++run) {
+    if (options.only_run && run != *options.only_run) {
+      const fs::path checkpoint = out / run_folder_name(run) / kCheckpointFile;
+      if (!fs::exists(checkpoint)) continue;
+      const nlohmann::json state = read_json_file(checkpoint);
+      if (state.at("generation").get<int>() < config.generations) continue;
+      neat::Population done = neat::Population::restore(state.at("population"));
+      summary.runs.push_back(
+          summary_of(done, run, run_seed(config.seed, run), state.at("final_best").get<double>()));
+      continue;
+    }
+    RunSummary result = runner.run(run, config.runs);
+    progress.run_done(config.name, run, config.runs, result.final_best, result.best_ever);
+    summary.runs.push_back(result);
+    write_summary_csv(out / "summary.csv", summary.runs);
+  }
+  write_summary_csv(out / "summary.csv", summary.runs);
+  return summary;
+}
+
+std::vector<ExperimentSummary> run_suite(const SuiteConfig& suite, const PluginRegistry& plugins,
+                                         const RunOptions& options) {
+  const fs::path out = options.out.empty() ? suite.output : options.out;
+  std::vector<ExperimentSummary> summaries;
+  for (const ExperimentConfig& experiment : suite.experiments) {
+    RunOptions experiment_options = options;
+    experiment_options.out = out / experiment.name;
+    summaries.push_back(run_experiment(experiment, plugins, experiment_options));
+  }
+  return summaries;
+}
+
+namespace {
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double position = q * static_cast<double>(values.size() - 1);
+  const size_t low = static_cast<size_t>(position);
+  const size_t high = std::min(low + 1, values.size() - 1);
+  return values[low] + (position - static_cast<double>(low)) * (values[high] - values[low]);
+}
+
+}  // namespace
+
+std::string final_fitness_table(const std::vector<ExperimentSummary>& experiments) {
+  size_t width = 10;
+  for (const ExperimentSummary& e : experiments) width = std::max(width, e.name.size());
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-*s %5s %10s %10s %10s\n", static_cast<int>(width),
+                "condition", "runs", "median", "q25", "q75");
+  text += line;
+  for (const ExperimentSummary& e : experiments) {
+    std::vector<double> finals;
+    for (const RunSummary& r : e.runs) finals.push_back(r.final_best);
+    std::snprintf(line, sizeof(line), "%-*s %5zu %10.4f %10.4f %10.4f\n", static_cast<int>(width),
+                  e.name.c_str(), finals.size(), quantile(finals, 0.5), quantile(finals, 0.25),
+                  quantile(finals, 0.75));
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace morphodev

@@ -1,0 +1,160 @@
+"""`analyze.py DIR`: the study's table and figures from an experiment or suite output folder."""
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import figures, stats, style, tables
+from .errors import InputError
+from .results import load_results, load_robustness
+
+#: The study's 13 conditions (REFERENCE.md), used to say which ones a partial suite lacks.
+STUDY_CONDITIONS = (["nodev"] + [f"growth_{n}" for n in range(20, 121, 20)]
+                    + [f"mr_{n}" for n in range(20, 121, 20)])
+
+
+def parse_args(argv):
+    """The command line: DIR [--baseline NAME] [--conditions a,b] [--curves a,b] [--out DIR]."""
+    p = argparse.ArgumentParser(
+        prog="morphodev analyze",
+        description="Statistics and figures of an experiment or suite output folder.")
+    p.add_argument("dir", help="an experiment's output folder (with summary.csv) or a suite's")
+    p.add_argument("--baseline", help="condition the others are tested against "
+                                      "(default: nodev, or the one using development.none)")
+    p.add_argument("--conditions", help="comma-separated conditions to analyse (default: all)")
+    p.add_argument("--curves", help="comma-separated conditions for the fitness-curve figures "
+                                    "(default: the baseline and the best of each family)")
+    p.add_argument("--out", help="output folder (default: DIR/analysis)")
+    p.add_argument("--alpha", type=float, default=0.05, help="significance level (default 0.05)")
+    return p.parse_args(argv)
+
+
+def _split(text):
+    return [t.strip() for t in text.split(",") if t.strip()] if text else []
+
+
+def _resolve(requested, names, what, root):
+    """Matches names given by the user (name or pretty label, any case) to condition names."""
+    lookup = {}
+    for n in names:
+        lookup[n.lower()] = n
+        lookup[style.label(n).lower()] = n
+    found, missing = [], []
+    for r in requested:
+        n = lookup.get(r.lower())
+        (found if n else missing).append(n or r)
+    return found, missing
+
+
+def default_curves(experiments, table, baseline):
+    """The baseline plus, for every other family, the condition with the highest median."""
+    if len(experiments) <= 4:
+        return [e.name for e in experiments]
+    chosen = [baseline] if baseline else []
+    medians = table.set_index("condition")["median"]
+    families = {}
+    for e in experiments:
+        if e.name == baseline:
+            continue
+        f = style.family_of(e.name)
+        if f not in families or medians[e.name] > medians[families[f]]:
+            families[f] = e.name
+    return chosen + sorted(families.values(), key=style.sort_key)
+
+
+def main(argv=None):
+    """Runs the analysis; returns the exit code (0 ok, 2 bad input)."""
+    args = parse_args(argv)
+    root = Path(args.dir)
+    if not 0 < args.alpha < 1:
+        raise InputError("--alpha", "/", f"expected a number between 0 and 1, got {args.alpha}")
+    experiments, notes = load_results(root)
+    experiments.sort(key=lambda e: style.sort_key(e.name))
+    names = [e.name for e in experiments]
+
+    if args.conditions:
+        wanted, missing = _resolve(_split(args.conditions), names, "condition", root)
+        for m in missing:
+            notes.append(f"{m}: condition not found in {root}; left out")
+        if not wanted:
+            raise InputError(root, "--conditions",
+                             f"none of the conditions {args.conditions} has results here; "
+                             f"found: {', '.join(names)}")
+        experiments = [e for e in experiments if e.name in wanted]
+        names = [e.name for e in experiments]
+    else:
+        study_found = [n for n in names if n in STUDY_CONDITIONS]
+        if study_found and len(experiments) > 1:
+            absent = [n for n in STUDY_CONDITIONS if n not in names]
+            if absent:
+                notes.append(f"study conditions without results: "
+                             f"{', '.join(style.label(n) for n in absent)}")
+
+    if args.baseline:
+        found, _ = _resolve([args.baseline], names, "baseline", root)
+        if not found:
+            raise InputError(root, "--baseline",
+                             f"no condition named {args.baseline}; found: {', '.join(names)}")
+        baseline = found[0]
+    else:
+        baseline = stats.choose_baseline(experiments)
+        if baseline is None and len(experiments) > 1:
+            notes.append("no baseline (no nodev or development.none condition): no tests; "
+                         "name one with --baseline")
+
+    out_dir = Path(args.out) if args.out else root / "analysis"
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise InputError(out_dir, "/", f"cannot create the output folder ({e.strerror})") from None
+
+    style.apply()
+    colours = style.colours(names)
+    table = stats.comparison_table(experiments, baseline, args.alpha)
+    base_label = style.label(baseline) if baseline else ""
+    md, written = tables.write_comparison(table, out_dir, base_label, args.alpha)
+    print(md)
+
+    if args.curves:
+        curve_names, missing = _resolve(_split(args.curves), names, "curve condition", root)
+        for m in missing:
+            notes.append(f"{m}: --curves condition not found; left out of the curves")
+    else:
+        curve_names = default_curves(experiments, table, baseline)
+    curve_exps = [e for e in experiments if e.name in curve_names]
+    with_curves = [e for e in curve_exps if e.generations]
+    if with_curves:
+        written += figures.fitness_curves(with_curves, colours, out_dir)
+        written += figures.best_run_curves(with_curves, colours, out_dir)
+    else:
+        notes.append("no generations.csv for the chosen conditions: no fitness-curve figures")
+    written += figures.final_boxplot(curve_exps, table, colours, baseline, out_dir,
+                                     "final_fitness_selected",
+                                     "Final-generation best fitness")
+    if len(experiments) > len(curve_exps):
+        written += figures.final_boxplot(experiments, table, colours, baseline, out_dir,
+                                         "final_fitness_all",
+                                         "Final-generation best fitness, every condition")
+
+    rob = load_robustness(root, experiments)
+    if rob is not None:
+        rob_names = sorted(set(rob["condition"]) | set(names), key=style.sort_key)
+        rob_colours = style.colours(rob_names)
+        rtable = stats.robustness_table(rob)
+        rmd, paths = tables.write_robustness(rtable, out_dir)
+        written += paths
+        print(rmd)
+        written += figures.robustness(rob, rob_colours, out_dir)
+    else:
+        notes.append("no robustness.csv: no robustness figure (run `morphodev robustness` first)")
+
+    log = out_dir / "analysis_log.txt"
+    log.write_text("command: morphodev analyze " + " ".join(sys.argv[1:] if argv is None
+                                                             else argv) + "\n"
+                   + "".join(f"note: {n}\n" for n in notes), encoding="utf-8")
+    for n in notes:
+        print(f"note: {n}", file=sys.stderr)
+    print("written:")
+    for p in written + [log]:
+        print(f"  {p}")
+    return 0

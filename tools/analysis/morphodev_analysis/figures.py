@@ -1,0 +1,188 @@
+"""The study's figures: fitness curves, final-fitness boxplots, best runs, robustness."""
+
+import numpy as np
+import matplotlib.pyplot as plt
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+
+from . import stats, style
+
+_PERTURBATION_LABELS = {
+    "leg_length": "Leg length change (% of final length)",
+    "motion_range": "Motion range change (% of full range)",
+}
+
+
+def _dev_end_lines(ax, experiments, colours):
+    for exp in experiments:
+        g = stats.development_end(exp)
+        if g is not None:
+            ax.axvline(g, color=colours[exp.name], linestyle=":", linewidth=1.0, alpha=0.9)
+
+
+def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
+    """Median best fitness per generation across runs, with the 25-75 % band (paper Fig. 2 top)."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.2))
+    for exp in experiments:
+        bands = stats.generation_bands(exp)
+        if bands.empty:
+            continue
+        c = colours[exp.name]
+        ax.fill_between(bands["generation"], bands["q25"], bands["q75"], color=c, alpha=0.18,
+                        linewidth=0)
+        ax.plot(bands["generation"], bands["median"], color=c, linewidth=1.4,
+                label=f"{style.label(exp.name)} (n = {len(exp.generations)})")
+    _dev_end_lines(ax, experiments, colours)
+    ax.set_xlabel("Generation")
+    ax.set_ylabel(style.FITNESS_LABEL)
+    ax.set_title("Median best fitness per generation (band: 25–75 % of runs)")
+    handles, labels = ax.get_legend_handles_labels()
+    if any(stats.development_end(e) is not None for e in experiments):
+        handles.append(Line2D([], [], color="#555555", linestyle=":", linewidth=1.0))
+        labels.append("development ends")
+    ax.legend(handles, labels, loc="lower right", frameon=False)
+    ax.set_xlim(left=0)
+    return style.save(fig, out_dir, stem)
+
+
+def best_run_curves(experiments, colours, out_dir, stem="best_run_curves"):
+    """Best fitness per generation of each condition's best run (paper Fig. 2 bottom)."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.2))
+    for exp in experiments:
+        run = stats.best_run(exp)
+        df = exp.generations.get(run)
+        if df is None:
+            continue
+        ax.plot(df["generation"], df["best"], color=colours[exp.name], linewidth=1.2,
+                label=f"{style.label(exp.name)} (run {run}, final {df['best'].iloc[-1]:.2f} m)")
+    _dev_end_lines(ax, experiments, colours)
+    ax.set_xlabel("Generation")
+    ax.set_ylabel(style.FITNESS_LABEL)
+    ax.set_title("Best run of each condition")
+    ax.legend(loc="lower right", frameon=False)
+    ax.set_xlim(left=0)
+    return style.save(fig, out_dir, stem)
+
+
+def _boxes(ax, groups, colours, rng):
+    """Draws one box per (name, values) with the runs as jittered dots."""
+    data = [v for _, v in groups]
+    bp = ax.boxplot(data, widths=0.6, patch_artist=True, showfliers=False,
+                    medianprops={"color": "black", "linewidth": 1.3},
+                    whiskerprops={"linewidth": 0.9}, capprops={"linewidth": 0.9})
+    for patch, (name, _) in zip(bp["boxes"], groups):
+        patch.set_facecolor(colours[name])
+        patch.set_alpha(0.45)
+        patch.set_edgecolor("black")
+        patch.set_linewidth(0.9)
+    for i, (name, values) in enumerate(groups, start=1):
+        x = i + rng.uniform(-0.15, 0.15, size=len(values))
+        ax.scatter(x, values, s=9, color=colours[name], edgecolor="black", linewidth=0.3,
+                   zorder=3)
+    ax.set_xticks(range(1, len(groups) + 1))
+    ax.set_xticklabels([style.label(n) for n, _ in groups],
+                       rotation=30 if len(groups) > 5 else 0,
+                       ha="right" if len(groups) > 5 else "center")
+
+
+def _stars(ax, groups, table, pad):
+    by_name = table.set_index("condition")
+    for i, (name, values) in enumerate(groups, start=1):
+        if name not in by_name.index or not len(values):
+            continue
+        text = by_name.loc[name, "stars"]
+        if text:
+            ns = text == "n.s."
+            ax.text(i, np.max(values) + pad, text, ha="center", va="bottom",
+                    fontsize=7 if ns else 10, color="#666666" if ns else "black")
+
+
+def final_boxplot(experiments, table, colours, baseline, out_dir, stem, title):
+    """Final-generation best fitness per condition, stars against the baseline (Fig. 2 middle / 3).
+
+    Conditions are drawn in one panel per family (Growth, MR, ...) with the baseline first in each
+    panel when there are several families; otherwise in a single panel.
+    """
+    rng = np.random.default_rng(0)
+    base = next((e for e in experiments if e.name == baseline), None)
+    others = [e for e in experiments if e is not base]
+    families = []
+    for e in others:
+        f = style.family_of(e.name)
+        if f not in families:
+            families.append(f)
+    if len(families) > 1 and len(experiments) > 4:
+        panels = [[e for e in others if style.family_of(e.name) == f] for f in families]
+    else:
+        panels = [others]
+    if base is not None:
+        panels = [[base] + p for p in panels]
+    widths = [max(len(p), 1) for p in panels]
+    fig, axes = plt.subplots(1, len(panels), figsize=(min(1.0 + 0.62 * sum(widths), 9.5) + 0.8,
+                                                     3.3),
+                             sharey=True, squeeze=False,
+                             gridspec_kw={"width_ratios": widths})
+    every = np.concatenate([e.final_best() for e in experiments] or [np.zeros(1)])
+    lo, hi = float(np.min(every)), float(np.max(every))
+    pad = 0.05 * max(hi - lo, 1e-3)
+    for ax, panel in zip(axes[0], panels):
+        groups = [(e.name, e.final_best()) for e in panel]
+        _boxes(ax, groups, colours, rng)
+        _stars(ax, groups, table, pad)
+    axes[0][0].set_ylim(lo - 2 * pad, hi + 4 * pad)
+    axes[0][0].set_ylabel("Final best fitness:\ndistance travelled (m)")
+    if base is not None:
+        note = (f"vs {style.label(baseline)}, two-sided Mann–Whitney: "
+                f"* p < 0.05, ** p < 0.01, *** p < 0.001, n.s. not significant")
+        fig.text(0.5, -0.02, note, ha="center", va="top", fontsize=7, color="#444444")
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    return style.save(fig, out_dir, stem)
+
+
+def robustness(rob, colours, out_dir, stem="robustness"):
+    """Normalised fitness of perturbed champions, one panel per perturbation (paper Fig. 4)."""
+    perturbations = sorted(rob["perturbation"].unique(),
+                           key=lambda p: (p not in _PERTURBATION_LABELS, p))
+    conditions = sorted(rob["condition"].unique(), key=style.sort_key)
+    fig, axes = plt.subplots(1, len(perturbations), figsize=(3.4 * len(perturbations) + 0.4, 3.2),
+                             sharey=True, squeeze=False)
+    k = len(conditions)
+    width = 0.8 / k
+    for ax, pert in zip(axes[0], perturbations):
+        sub = rob[rob["perturbation"] == pert]
+        amounts = sorted(sub["amount"].unique())
+        for j, cond in enumerate(conditions):
+            data, pos = [], []
+            for i, a in enumerate(amounts):
+                v = sub[(sub["condition"] == cond) & (sub["amount"] == a)]["normalised"].dropna()
+                if len(v):
+                    data.append(v.to_numpy(dtype=float))
+                    pos.append(i + (j - (k - 1) / 2) * width)
+            if not data:
+                continue
+            bp = ax.boxplot(data, positions=pos, widths=width * 0.85, patch_artist=True,
+                            showfliers=True, manage_ticks=False,
+                            flierprops={"markersize": 2.5, "markerfacecolor": colours[cond],
+                                        "markeredgewidth": 0.3},
+                            medianprops={"color": "black", "linewidth": 1.1},
+                            whiskerprops={"linewidth": 0.8}, capprops={"linewidth": 0.8})
+            for patch in bp["boxes"]:
+                patch.set_facecolor(colours[cond])
+                patch.set_alpha(0.6)
+                patch.set_edgecolor("black")
+                patch.set_linewidth(0.8)
+        ax.axhline(1.0, color="#777777", linestyle="--", linewidth=0.8)
+        ax.set_xticks(range(len(amounts)))
+        ax.set_xticklabels([f"{a * 100:+.0f} %" for a in amounts])
+        ax.set_xlabel(_PERTURBATION_LABELS.get(pert, pert))
+        ax.grid(axis="x", visible=False)
+    axes[0][0].set_ylabel("Fitness / training fitness")
+    handles = [Patch(facecolor=colours[c], alpha=0.6, edgecolor="black", label=style.label(c))
+               for c in conditions]
+    handles.append(Line2D([], [], color="#777777", linestyle="--", linewidth=0.8,
+                          label="training fitness"))
+    fig.legend(handles=handles, loc="upper center", ncol=len(handles), frameon=False,
+               bbox_to_anchor=(0.5, 1.04))
+    fig.tight_layout()
+    return style.save(fig, out_dir, stem)
