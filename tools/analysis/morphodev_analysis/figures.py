@@ -20,6 +20,14 @@ def _dev_end_lines(ax, experiments, colours):
             ax.axvline(g, color=colours[exp.name], linestyle=":", linewidth=1.0, alpha=0.9)
 
 
+def _legend(ax, experiments):
+    handles, labels = ax.get_legend_handles_labels()
+    if any(stats.development_end(e) is not None for e in experiments):
+        handles.append(Line2D([], [], color="#555555", linestyle=":", linewidth=1.0))
+        labels.append("development ends")
+    ax.legend(handles, labels, loc="lower right", frameon=False)
+
+
 def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
     """Median best fitness per generation across runs, with the 25-75 % band (paper Fig. 2 top)."""
     fig, ax = plt.subplots(figsize=(6.4, 3.2))
@@ -36,11 +44,7 @@ def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
     ax.set_xlabel("Generation")
     ax.set_ylabel(style.FITNESS_LABEL)
     ax.set_title("Median best fitness per generation (band: 25–75 % of runs)")
-    handles, labels = ax.get_legend_handles_labels()
-    if any(stats.development_end(e) is not None for e in experiments):
-        handles.append(Line2D([], [], color="#555555", linestyle=":", linewidth=1.0))
-        labels.append("development ends")
-    ax.legend(handles, labels, loc="lower right", frameon=False)
+    _legend(ax, experiments)
     ax.set_xlim(left=0)
     return style.save(fig, out_dir, stem)
 
@@ -59,7 +63,7 @@ def best_run_curves(experiments, colours, out_dir, stem="best_run_curves"):
     ax.set_xlabel("Generation")
     ax.set_ylabel(style.FITNESS_LABEL)
     ax.set_title("Best run of each condition")
-    ax.legend(loc="lower right", frameon=False)
+    _legend(ax, experiments)
     ax.set_xlim(left=0)
     return style.save(fig, out_dir, stem)
 

@@ -77,7 +77,7 @@ def colours(names):
             result[name] = "#333333"
         elif family in _FAMILY_MAPS:
             n = 60 if number is None else number
-            shade = 0.35 + 0.6 * min(max((n - 20) / 100.0, 0.0), 1.0)
+            shade = 0.45 + 0.5 * min(max((n - 20) / 100.0, 0.0), 1.0)
             result[name] = matplotlib.colormaps[_FAMILY_MAPS[family]](shade)
         else:
             result[name] = _OTHER_COLOURS[others.index(name) % len(_OTHER_COLOURS)]
