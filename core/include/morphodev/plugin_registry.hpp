@@ -94,8 +94,10 @@ class PluginRegistry {
     return std::shared_ptr<Interface>(base, static_cast<Interface*>(base.get()));
   }
 
- private:
+ /// A loaded library (opaque); shared by the registry and every object created from it.
   struct Library;
+
+ private:
   void check_kind(const std::string& name, PluginKind kind) const;
 
   std::vector<std::filesystem::path> search_path_;
