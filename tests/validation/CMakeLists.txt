@@ -1,0 +1,1 @@
+morphodev_add_test(validation_io_tests SOURCES io_test.cpp)

@@ -1,0 +1,200 @@
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "morphodev/errors.hpp"
+#include "morphodev/io/atomic_file.hpp"
+#include "morphodev/io/json_file.hpp"
+#include "morphodev/io/json_schema.hpp"
+
+namespace fs = std::filesystem;
+using morphodev::InputError;
+using morphodev::Problem;
+using nlohmann::json;
+
+namespace {
+
+fs::path scratch_folder(const std::string& name) {
+  const fs::path folder = fs::path(MORPHODEV_BINARY_DIR) / "tests-scratch" / "io" / name;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string message_of(const std::string& text) {
+  try {
+    morphodev::parse_json_text(text, "f.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const json kSchema = json::parse(R"({
+  "type": "object", "additionalProperties": false, "required": ["a"],
+  "properties": {
+    "a": {"type": "number", "minimum": 0},
+    "b": {"type": "array", "items": {"$ref": "#/definitions/item"}},
+    "c": {"enum": ["x", "y"]},
+    "d": {"type": "object", "properties": {"e": {"type": "integer", "default": 7}}, "default": {}}
+  },
+  "definitions": {"item": {"type": "object", "additionalProperties": false,
+                           "properties": {"n": {"type": "string"}}}}
+})");
+
+bool has_problem(const std::vector<Problem>& problems, const std::string& pointer,
+                 const std::string& part) {
+  for (const Problem& p : problems) {
+    if (p.pointer == pointer && p.message.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("malformed JSON reports line and column") {
+  CHECK(
+      message_of("{\"a\": 1,\n  \"b\": x}").find("f.json: /: not valid JSON at line 2, column 8") !=
+      std::string::npos);
+}
+
+TEST_CASE("an empty JSON file is an input error") {
+  const fs::path folder = scratch_folder("empty");
+  write_text(folder / "empty.json", "  \n");
+  REQUIRE_THROWS_AS(morphodev::read_json_file(folder / "empty.json"), InputError);
+  CHECK(message_of("").find("not valid JSON at line 1, column 1") != std::string::npos);
+}
+
+TEST_CASE("a missing JSON file is an input error naming the file") {
+  const fs::path file = scratch_folder("missing") / "nothing.json";
+  try {
+    morphodev::read_json_file(file);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    REQUIRE(e.problems().size() == 1);
+    CHECK(e.problems()[0].file == file.string());
+    CHECK(e.problems()[0].pointer.empty());
+  }
+}
+
+TEST_CASE("a valid JSON file is read") {
+  const fs::path folder = scratch_folder("valid");
+  write_text(folder / "ok.json", R"({"x": [1, 2.5, "s"]})");
+  const json value = morphodev::read_json_file(folder / "ok.json");
+  CHECK(value.at("x").at(1).get<double>() == 2.5);
+}
+
+TEST_CASE("schema violations become plain-word problems with JSON pointers") {
+  const json doc =
+      json::parse(R"({"a": "text", "b": [{"n": "ok"}, {"n": 3, "z": 1}], "c": "q", "k": 1})");
+  const std::vector<Problem> problems = morphodev::validate_json(doc, kSchema, "f.json", "/base");
+  CHECK(has_problem(problems, "/base/a", "expected a number, got a string"));
+  CHECK(has_problem(problems, "/base/b/1/n", "expected a string, got an integer"));
+  CHECK(has_problem(problems, "/base/b/1/z", "unknown key \"z\""));
+  CHECK(has_problem(problems, "/base/c", "expected one of \"x\", \"y\""));
+  CHECK(has_problem(problems, "/base/k", "unknown key \"k\""));
+  for (const Problem& p : problems) CHECK(p.file == "f.json");
+}
+
+TEST_CASE("missing required keys and bounds are reported") {
+  const std::vector<Problem> missing = morphodev::validate_json(json::object(), kSchema, "f.json");
+  CHECK(has_problem(missing, "", "missing required key \"a\""));
+  const std::vector<Problem> below = morphodev::validate_json(json{{"a", -0.5}}, kSchema, "f.json");
+  REQUIRE(below.size() == 1);
+  CHECK(below[0].pointer == "/a");
+  CHECK(below[0].message == "must be >= 0");
+}
+
+TEST_CASE("a valid document has no problems") {
+  CHECK(morphodev::validate_json(json{{"a", 1}, {"b", json::array()}}, kSchema, "f").empty());
+}
+
+TEST_CASE("validation gives the same answers from many threads") {
+  const json doc = json{{"a", "wrong"}};
+  const std::vector<Problem> expected = morphodev::validate_json(doc, kSchema, "f");
+  std::atomic<int> mismatches{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&] {
+      for (int i = 0; i < 50; ++i) {
+        const std::vector<Problem> got = morphodev::validate_json(doc, kSchema, "f");
+        if (got.size() != expected.size() || got[0].message != expected[0].message) ++mismatches;
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  CHECK(mismatches.load() == 0);
+}
+
+TEST_CASE("schema defaults are filled recursively without overwriting") {
+  const json filled = morphodev::fill_schema_defaults(json{{"a", 1}}, kSchema);
+  CHECK(filled.at("d").at("e").get<int>() == 7);
+  const json kept = morphodev::fill_schema_defaults(json{{"d", {{"e", 3}}}}, kSchema);
+  CHECK(kept.at("d").at("e").get<int>() == 3);
+}
+
+TEST_CASE("built-in schemas are embedded and parse") {
+  for (const char* name : {"robot.schema.json", "experiment.schema.json", "suite.schema.json"}) {
+    REQUIRE(morphodev::has_builtin_schema(name));
+    CHECK(morphodev::builtin_schema(name).is_object());
+  }
+  CHECK_THROWS(morphodev::builtin_schema("nothing.schema.json"));
+}
+
+TEST_CASE("pointer tokens are escaped") {
+  CHECK(morphodev::append_pointer("/a", "b/c~d") == "/a/b~1c~0d");
+  CHECK(morphodev::append_pointer("", std::size_t{3}) == "/3");
+}
+
+TEST_CASE("atomic writes replace the whole file and leave no temp files") {
+  const fs::path folder = scratch_folder("atomic");
+  const fs::path file = folder / "out.txt";
+  morphodev::write_file_atomically(file, "old");
+  morphodev::write_file_atomically(file, std::string(100000, 'n'));
+  std::ifstream in(file, std::ios::binary);
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(content == std::string(100000, 'n'));
+  int entries = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) entries += entry.is_regular_file();
+  CHECK(entries == 1);
+}
+
+TEST_CASE("an atomic write into a missing folder throws and names the file") {
+  const fs::path file = scratch_folder("atomic-missing") / "no" / "out.txt";
+  try {
+    morphodev::write_file_atomically(file, "x");
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find(file.string()) != std::string::npos);
+  }
+}
+
+TEST_CASE("concurrent readers never see a partial file") {
+  const fs::path folder = scratch_folder("atomic-readers");
+  const fs::path file = folder / "data.txt";
+  const std::string a(200000, 'a');
+  const std::string b(300000, 'b');
+  morphodev::write_file_atomically(file, a);
+  std::atomic<bool> done{false};
+  std::atomic<int> partial{0};
+  std::thread reader([&] {
+    while (!done) {
+      std::ifstream in(file, std::ios::binary);
+      const std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (s != a && s != b) ++partial;
+    }
+  });
+  for (int i = 0; i < 40; ++i) morphodev::write_file_atomically(file, i % 2 ? a : b);
+  done = true;
+  reader.join();
+  CHECK(partial.load() == 0);
+}
