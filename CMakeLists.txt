@@ -3,7 +3,7 @@ project(morphodev VERSION 0.1.0 LANGUAGES CXX)
 
 option(MORPHODEV_BUILD_TESTS "Build the Catch2 tests" ON)
 option(MORPHODEV_WITH_SIMBODY "Build the Simbody physics plugin" ON)
-option(MORPHODEV_WITH_MPI "Build MPI support into the morphodev executable" OFF)
+option(MORPHODEV_WITH_MPI "Build MPI support into the morphodev executable" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,7 +23,9 @@ find_package(Boost 1.70 REQUIRED COMPONENTS filesystem)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(valijson REQUIRED)
-find_package(Eigen3 REQUIRED NO_MODULE)
+if(MORPHODEV_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 set(MORPHODEV_WARNINGS -Wall -Wextra -Wpedantic)
 

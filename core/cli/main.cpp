@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "mpi_coordinator.hpp"
 #include "morphodev/errors.hpp"
 #include "morphodev/version.hpp"
 
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    const std::unique_ptr<RunCoordinator> coordinator = cli::make_mpi_coordinator(&argc, &argv);
+    cli::set_process_coordinator(coordinator.get());
     return action ? action() : 2;
   } catch (const InputError& e) {
     for (const Problem& p : e.problems()) std::cerr << p.to_string() << '\n';

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "mpi_coordinator.hpp"
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/runner.hpp"
 #include "morphodev/io/json_file.hpp"
@@ -25,6 +26,7 @@ int run(const RunArguments& arguments) {
   if (arguments.runs > 0) options.runs = arguments.runs;
   if (arguments.only_run > 0) options.only_run = arguments.only_run;
   options.progress = !arguments.quiet;
+  options.coordinator = process_coordinator();
   const nlohmann::json document = read_json_file(arguments.file);
   std::vector<ExperimentSummary> summaries;
   std::filesystem::path out;
@@ -37,6 +39,7 @@ int run(const RunArguments& arguments) {
     out = options.out.empty() ? experiment.output : options.out;
     summaries.push_back(run_experiment(experiment, plugins, options));
   }
+  if (options.coordinator != nullptr && options.coordinator->rank() != 0) return 0;
   std::cout << "\nFinal-generation best fitness per condition:\n"
             << final_fitness_table(summaries) << "\nResults in " << out.string() << "\n";
   if (arguments.analyze) return run_analysis(out, {});

@@ -178,6 +178,8 @@ class RunRunner {
                                 {"rows", state.rows},
                                 {"wall_seconds", state.wall_seconds},
                                 {"final_best", final_best},
+                                {"best_ever", population->best_ever_fitness()},
+                                {"generation_of_best_ever", population->best_ever_generation()},
                                 {"population", population->checkpoint()}};
       write_file_atomically(checkpoint_file, checkpoint.dump());
       const double elapsed =
@@ -233,6 +235,27 @@ void prepare_output(const fs::path& out, const nlohmann::json& resolved, const R
   write_file_atomically(experiment_file, resolved.dump(2) + "\n");
 }
 
+/// Runs work on the processes where `participate` holds; every process then learns whether
+/// all succeeded. A failure elsewhere becomes an error here too, so no process waits forever.
+template <typename Work>
+void synchronised(RunCoordinator* coordinator, bool participate, Work&& work) {
+  if (coordinator == nullptr) {
+    if (participate) work();
+    return;
+  }
+  std::exception_ptr failure;
+  if (participate) {
+    try {
+      work();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  const bool all_ok = coordinator->all_ok(failure == nullptr);
+  if (failure) std::rethrow_exception(failure);
+  if (!all_ok) throw std::runtime_error("another process failed; see its message");
+}
+
 }  // namespace
 
 std::uint64_t run_seed(std::uint64_t seed, int run) {
@@ -241,6 +264,33 @@ std::uint64_t run_seed(std::uint64_t seed, int run) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
+
+namespace {
+
+/// Summaries of every finished run: those just run here, and the others from their checkpoints.
+std::vector<RunSummary> collect_finished(const ExperimentConfig& config, const fs::path& out,
+                                         const ExperimentSummary& here) {
+  std::vector<RunSummary> finished;
+  for (int run = 1; run <= config.runs; ++run) {
+    const auto local = std::find_if(here.runs.begin(), here.runs.end(),
+                                    [run](const RunSummary& r) { return r.run == run; });
+    if (local != here.runs.end()) {
+      finished.push_back(*local);
+      continue;
+    }
+    const fs::path checkpoint = out / run_folder_name(run) / kCheckpointFile;
+    if (!fs::exists(checkpoint)) continue;
+    const nlohmann::json state = read_json_file(checkpoint);
+    if (state.at("generation").get<int>() < config.generations) continue;
+    finished.push_back(RunSummary{run, run_seed(config.seed, run),
+                                  state.at("final_best").get<double>(),
+                                  state.at("best_ever").get<double>(),
+                                  state.at("generation_of_best_ever").get<int>()});
+  }
+  return finished;
+}
+
+}  // namespace
 
 ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegistry& plugins,
                                  const RunOptions& options) {
@@ -255,7 +305,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
   }
   const fs::path out = options.out.empty() ? config.output : options.out;
   const nlohmann::json resolved = resolved_experiment(config, plugins);
-  prepare_output(out, resolved, options);
+  const int rank = options.coordinator ? options.coordinator->rank() : 0;
+  const int ranks = options.coordinator ? options.coordinator->size() : 1;
+  synchronised(options.coordinator, rank == 0, [&] { prepare_output(out, resolved, options); });
 
   const int threads = options.threads > 0
                           ? options.threads
@@ -263,27 +315,26 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                             static_cast<size_t>(threads));
   Evaluator evaluator(config, plugins);
-  Progress progress(options.progress);
+  Progress progress(options.progress && rank == 0);
   RunRunner runner(config, evaluator, out, progress);
 
+  auto mine = [&](int run) {
+    return (!options.only_run || run == *options.only_run) && (run - 1) % ranks == rank;
+  };
   ExperimentSummary summary{config.name, out, {}};
-  for (int run = 1; run <= config.runs; ++run) {
-    if (options.only_run && run != *options.only_run) {
-      const fs::path checkpoint = out / run_folder_name(run) / kCheckpointFile;
-      if (!fs::exists(checkpoint)) continue;
-      const nlohmann::json state = read_json_file(checkpoint);
-      if (state.at("generation").get<int>() < config.generations) continue;
-      neat::Population done = neat::Population::restore(state.at("population"));
-      summary.runs.push_back(
-          summary_of(done, run, run_seed(config.seed, run), state.at("final_best").get<double>()));
-      continue;
+  synchronised(options.coordinator, true, [&] {
+    for (int run = 1; run <= config.runs; ++run) {
+      if (!mine(run)) continue;
+      RunSummary result = runner.run(run, config.runs);
+      progress.run_done(config.name, run, config.runs, result.final_best, result.best_ever);
+      summary.runs.push_back(result);
+      if (ranks == 1) write_summary_csv(out / "summary.csv", collect_finished(config, out, summary));
     }
-    RunSummary result = runner.run(run, config.runs);
-    progress.run_done(config.name, run, config.runs, result.final_best, result.best_ever);
-    summary.runs.push_back(result);
+  });
+  if (rank == 0) {
+    summary.runs = collect_finished(config, out, summary);
     write_summary_csv(out / "summary.csv", summary.runs);
   }
-  write_summary_csv(out / "summary.csv", summary.runs);
   return summary;
 }
 

@@ -14,6 +14,19 @@
 
 namespace morphodev {
 
+/// Splits an experiment's runs among cooperating processes (for example MPI ranks). Run r
+/// (1-based) belongs to process (r - 1) mod size(); the results equal a one-process run's.
+class RunCoordinator {
+ public:
+  virtual ~RunCoordinator() = default;
+  /// This process's index, 0 .. size() - 1. Process 0 writes the shared files.
+  virtual int rank() const = 0;
+  /// Number of processes.
+  virtual int size() const = 0;
+  /// Waits for every process; returns true when every process passed ok = true.
+  virtual bool all_ok(bool ok) = 0;
+};
+
 /// How to run, from the command line.
 struct RunOptions {
   /// Output folder; empty: the experiment's own `output`.
@@ -30,6 +43,8 @@ struct RunOptions {
   bool force = false;
   /// Progress on stderr: a live line on a terminal, plain lines otherwise; false for silence.
   bool progress = true;
+  /// Cooperating processes, or nullptr for a single process.
+  RunCoordinator* coordinator = nullptr;
 };
 
 /// The outcome of one run, as in summary.csv.
