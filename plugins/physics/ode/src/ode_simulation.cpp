@@ -1,0 +1,364 @@
+#include "ode_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "ode_runtime.hpp"
+
+namespace morphodev::ode {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite3(const Vec3& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+double norm3(const Vec3& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+[[noreturn]] void refuse(const std::string& what) {
+  throw std::invalid_argument("physics.ode: " + what);
+}
+
+// Checks the robot and returns a copy with unit quaternions and unit axes.
+RobotInstance checked_robot(const RobotInstance& robot) {
+  RobotInstance r = robot;
+  if (r.bodies.empty()) refuse("robot '" + r.name + "' has no bodies");
+  const int n = static_cast<int>(r.bodies.size());
+  for (BodyInstance& body : r.bodies) {
+    const std::string where = "body '" + body.name + "': ";
+    if (!(std::isfinite(body.mass) && body.mass > 0.0)) refuse(where + "mass must be > 0");
+    for (double s : body.size) {
+      if (!(std::isfinite(s) && s > 0.0)) refuse(where + "every size must be > 0");
+    }
+    if (!finite3(body.pose.position)) refuse(where + "position must be finite");
+    Quaternion& q = body.pose.orientation;
+    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(std::isfinite(qn) && qn > 1e-12)) refuse(where + "orientation must be a quaternion");
+    for (double& c : q) c /= qn;
+  }
+  for (JointInstance& joint : r.joints) {
+    const std::string where = "joint '" + joint.name + "': ";
+    if (joint.parent < 0 || joint.parent >= n || joint.child < 0 || joint.child >= n ||
+        joint.parent == joint.child) {
+      refuse(where + "parent and child must be two different body indices");
+    }
+    if (!finite3(joint.anchor)) refuse(where + "anchor must be finite");
+    const double an = norm3(joint.axis);
+    if (!(std::isfinite(an) && an > 1e-12)) refuse(where + "axis must be a non-zero vector");
+    for (double& c : joint.axis) c /= an;
+    if (std::isnan(joint.lower) || std::isnan(joint.upper) || joint.lower > joint.upper) {
+      refuse(where + "lower limit must not exceed upper limit");
+    }
+    const ServoInstance& s = joint.servo;
+    if (!(std::isfinite(s.gain) && s.gain >= 0.0 && std::isfinite(s.max_effort) &&
+          s.max_effort >= 0.0 && s.max_speed >= 0.0 && !std::isnan(s.max_speed))) {
+      refuse(where + "servo gain, max_effort and max_speed must be >= 0");
+    }
+  }
+  for (const TargetRange& c : r.controlled) {
+    if (c.joint < 0 || c.joint >= static_cast<int>(r.joints.size())) {
+      refuse("controlled joint index " + std::to_string(c.joint) + " is not a joint");
+    }
+  }
+  if (r.tracked_point.body < 0 || r.tracked_point.body >= n) {
+    refuse("tracked point body index is not a body");
+  }
+  return r;
+}
+
+}  // namespace
+
+OdeSimulation::OdeSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
+                             const OdeParameters& parameters)
+    : robot_(checked_robot(robot)), settings_(settings), parameters_(parameters) {
+  if (!(std::isfinite(settings.step) && settings.step > 0.0)) refuse("step must be > 0");
+  if (!std::isfinite(settings.gravity)) refuse("gravity must be finite");
+  prepare_thread();
+  groups_ = group_bodies(robot_, parameters_.merge_locked_joints);
+
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0.0, 0.0, settings_.gravity);
+  dWorldSetERP(world_, parameters_.erp);
+  dWorldSetCFM(world_, parameters_.cfm);
+  dWorldSetQuickStepNumIterations(world_, parameters_.solver_iterations);
+  dWorldSetQuickStepW(world_, parameters_.sor);
+  dWorldSetContactSurfaceLayer(world_, parameters_.contact_surface_layer);
+  dWorldSetAutoDisableFlag(world_, 0);
+  robot_space_ = dSimpleSpaceCreate(nullptr);  // insertion-ordered: deterministic pairs
+  ground_ = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
+  contact_group_ = dJointGroupCreate(0);
+  contact_buffer_.resize(static_cast<size_t>(parameters_.max_contacts));
+  surface_.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  surface_.mu = parameters_.friction;
+  surface_.soft_erp = parameters_.contact_erp;
+  surface_.soft_cfm = parameters_.contact_cfm;
+
+  build_bodies();
+  build_joints();
+
+  observation_.bodies.resize(robot_.bodies.size());
+  observation_.joint_positions.resize(robot_.joints.size());
+  check_sanity();
+}
+
+OdeSimulation::~OdeSimulation() {
+  prepare_thread();
+  if (contact_group_ != nullptr) dJointGroupDestroy(contact_group_);
+  if (robot_space_ != nullptr) dSpaceDestroy(robot_space_);  // and its geoms
+  if (ground_ != nullptr) dGeomDestroy(ground_);
+  if (world_ != nullptr) dWorldDestroy(world_);  // and its bodies and joints
+}
+
+void OdeSimulation::build_bodies() {
+  for (const BodyGroup& group : groups_.groups) {
+    dMass total;
+    dMassSetZero(&total);
+    for (int b : group.bodies) {
+      const BodyInstance& body = robot_.bodies[static_cast<size_t>(b)];
+      const GroupMember& member = groups_.members[static_cast<size_t>(b)];
+      dMass m;
+      dMassSetBoxTotal(&m, body.mass, body.size[0], body.size[1], body.size[2]);
+      if (!member.is_frame) {
+        dMatrix3 r;
+        const dQuaternion q{member.rotation[0], member.rotation[1], member.rotation[2],
+                            member.rotation[3]};
+        dRfromQ(r, q);
+        dMassRotate(&m, r);
+        dMassTranslate(&m, member.offset[0], member.offset[1], member.offset[2]);
+      }
+      dMassAdd(&total, &m);
+    }
+    // The frame sits at the centre of mass up to rounding; make it exact for ODE.
+    dMassTranslate(&total, -total.c[0], -total.c[1], -total.c[2]);
+    total.c[0] = total.c[1] = total.c[2] = 0.0;
+    dBodyID body = dBodyCreate(world_);
+    dBodySetMass(body, &total);
+    dBodySetPosition(body, group.pose.position[0], group.pose.position[1], group.pose.position[2]);
+    const dQuaternion q{group.pose.orientation[0], group.pose.orientation[1],
+                        group.pose.orientation[2], group.pose.orientation[3]};
+    dBodySetQuaternion(body, q);
+    dBodySetLinearVel(body, group.initial_velocity[0], group.initial_velocity[1],
+                      group.initial_velocity[2]);
+    dBodySetAutoDisableFlag(body, 0);
+    ode_bodies_.push_back(body);
+  }
+  for (size_t b = 0; b < robot_.bodies.size(); ++b) {
+    const BodyInstance& body = robot_.bodies[b];
+    if (!body.collides_with_ground && !parameters_.self_collision) continue;
+    const GroupMember& member = groups_.members[b];
+    dGeomID box = dCreateBox(robot_space_, body.size[0], body.size[1], body.size[2]);
+    dGeomSetBody(box, ode_bodies_[static_cast<size_t>(member.group)]);
+    if (!member.is_frame) {
+      dGeomSetOffsetPosition(box, member.offset[0], member.offset[1], member.offset[2]);
+      const dQuaternion q{member.rotation[0], member.rotation[1], member.rotation[2],
+                          member.rotation[3]};
+      dGeomSetOffsetQuaternion(box, q);
+    }
+    dGeomSetData(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(geom_info_.size())));
+    geom_info_.push_back(GeomInfo{static_cast<int>(b), body.collides_with_ground});
+    if (body.collides_with_ground) ground_geoms_.push_back(box);
+  }
+}
+
+void OdeSimulation::build_joints() {
+  ode_joints_.assign(robot_.joints.size(), nullptr);
+  for (size_t j = 0; j < robot_.joints.size(); ++j) {
+    if (groups_.merged_joint[j]) continue;
+    const JointInstance& joint = robot_.joints[j];
+    const int gp = groups_.members[static_cast<size_t>(joint.parent)].group;
+    const int gc = groups_.members[static_cast<size_t>(joint.child)].group;
+    if (gp == gc) refuse("joint '" + joint.name + "' closes a loop through locked joints");
+    dBodyID parent = ode_bodies_[static_cast<size_t>(gp)];
+    dBodyID child = ode_bodies_[static_cast<size_t>(gc)];
+    dJointID id = nullptr;
+    // Body 1 is the child, so positive positions move the child along or about +axis.
+    if (joint.locked) {
+      id = dJointCreateFixed(world_, nullptr);
+      dJointAttach(id, child, parent);
+      dJointSetFixed(id);
+    } else if (joint.type == JointType::kRevolute) {
+      id = dJointCreateHinge(world_, nullptr);
+      dJointAttach(id, child, parent);
+      dJointSetHingeAnchor(id, joint.anchor[0], joint.anchor[1], joint.anchor[2]);
+      dJointSetHingeAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
+      if (joint.lower > -kPi) dJointSetHingeParam(id, dParamLoStop, joint.lower);
+      if (joint.upper < kPi) dJointSetHingeParam(id, dParamHiStop, joint.upper);
+    } else {
+      id = dJointCreateSlider(world_, nullptr);
+      dJointAttach(id, child, parent);
+      dJointSetSliderAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
+      if (std::isfinite(joint.lower)) dJointSetSliderParam(id, dParamLoStop, joint.lower);
+      if (std::isfinite(joint.upper)) dJointSetSliderParam(id, dParamHiStop, joint.upper);
+    }
+    ode_joints_[j] = id;
+  }
+  for (const TargetRange& c : robot_.controlled) {
+    const JointInstance& joint = robot_.joints[static_cast<size_t>(c.joint)];
+    Servo servo;
+    if (!joint.locked) {
+      servo.joint = ode_joints_[static_cast<size_t>(c.joint)];
+      servo.hinge = joint.type == JointType::kRevolute;
+      servo.gain = joint.servo.gain;
+      servo.max_speed = joint.servo.max_speed;
+      if (servo.hinge) {
+        dJointSetHingeParam(servo.joint, dParamFMax, joint.servo.max_effort);
+      } else {
+        dJointSetSliderParam(servo.joint, dParamFMax, joint.servo.max_effort);
+      }
+    }
+    servos_.push_back(servo);
+  }
+}
+
+void OdeSimulation::set_targets(const std::vector<double>& targets) {
+  if (targets.size() != servos_.size()) {
+    throw std::invalid_argument("physics.ode: " + std::to_string(targets.size()) +
+                                " targets given, " + std::to_string(servos_.size()) +
+                                " controlled joints");
+  }
+  for (size_t k = 0; k < targets.size(); ++k) {
+    if (!std::isfinite(targets[k])) {
+      sane_ = false;
+      observation_.sane = false;
+    }
+    servos_[k].target = targets[k];
+  }
+}
+
+void OdeSimulation::step() {
+  ++steps_;
+  observation_stale_ = true;
+  if (!sane_) return;
+  prepare_thread();
+  for (const Servo& servo : servos_) {
+    if (servo.joint == nullptr) continue;
+    const double position =
+        servo.hinge ? dJointGetHingeAngle(servo.joint) : dJointGetSliderPosition(servo.joint);
+    const double speed =
+        std::clamp(servo.gain * (servo.target - position), -servo.max_speed, servo.max_speed);
+    if (servo.hinge) {
+      dJointSetHingeParam(servo.joint, dParamVel, speed);
+    } else {
+      dJointSetSliderParam(servo.joint, dParamVel, speed);
+    }
+  }
+  collide();
+  {
+    RandomScope random(random_state_);
+    dWorldQuickStep(world_, settings_.step);
+  }
+  dJointGroupEmpty(contact_group_);
+  check_sanity();
+}
+
+void OdeSimulation::collide() {
+  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), ground_, this, &near_ground);
+  if (parameters_.self_collision) dSpaceCollide(robot_space_, this, &near_self);
+}
+
+void OdeSimulation::near_ground(void* data, dGeomID a, dGeomID b) {
+  auto* self = static_cast<OdeSimulation*>(data);
+  const dGeomID robot_geom = a == self->ground_ ? b : a;
+  const auto index = reinterpret_cast<std::uintptr_t>(dGeomGetData(robot_geom));
+  if (!self->geom_info_[index].collides_with_ground) return;
+  self->add_contacts(a, b);
+}
+
+void OdeSimulation::near_self(void* data, dGeomID a, dGeomID b) {
+  auto* self = static_cast<OdeSimulation*>(data);
+  dBodyID ba = dGeomGetBody(a);
+  dBodyID bb = dGeomGetBody(b);
+  if (ba == bb || dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  self->add_contacts(a, b);
+}
+
+void OdeSimulation::add_contacts(dGeomID a, dGeomID b) {
+  const int n =
+      dCollide(a, b, parameters_.max_contacts, &contact_buffer_[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    dContact& contact = contact_buffer_[static_cast<size_t>(i)];
+    contact.surface = surface_;
+    dJointID joint = dJointCreateContact(world_, contact_group_, &contact);
+    dJointAttach(joint, dGeomGetBody(contact.geom.g1), dGeomGetBody(contact.geom.g2));
+  }
+}
+
+void OdeSimulation::check_sanity() {
+  if (!sane_) return;
+  const double v2 = limits_.max_linear_speed * limits_.max_linear_speed;
+  const double w2 = limits_.max_angular_speed * limits_.max_angular_speed;
+  for (dBodyID body : ode_bodies_) {
+    const dReal* p = dBodyGetPosition(body);
+    const dReal* v = dBodyGetLinearVel(body);
+    const dReal* w = dBodyGetAngularVel(body);
+    const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    // Written so that NaN fails every test.
+    if (!(std::isfinite(p[0] + p[1] + p[2]) && vv <= v2 && ww <= w2)) {
+      sane_ = false;
+      break;
+    }
+  }
+  if (sane_) {
+    for (dGeomID geom : ground_geoms_) {
+      dReal aabb[6];
+      dGeomGetAABB(geom, aabb);
+      if (!(aabb[4] >= -limits_.max_penetration)) {
+        sane_ = false;
+        break;
+      }
+    }
+  }
+  observation_.sane = sane_;
+}
+
+double OdeSimulation::joint_position(size_t joint) const {
+  dJointID id = ode_joints_[joint];
+  if (id == nullptr || robot_.joints[joint].locked) return 0.0;
+  return robot_.joints[joint].type == JointType::kRevolute ? dJointGetHingeAngle(id)
+                                                           : dJointGetSliderPosition(id);
+}
+
+const Observation& OdeSimulation::observe() {
+  if (!observation_stale_) return observation_;
+  observation_stale_ = false;
+  observation_.time = static_cast<double>(steps_) * settings_.step;
+  observation_.sane = sane_;
+  for (size_t b = 0; b < robot_.bodies.size(); ++b) {
+    const GroupMember& member = groups_.members[b];
+    dBodyID body = ode_bodies_[static_cast<size_t>(member.group)];
+    const dReal* p = dBodyGetPosition(body);
+    const dReal* q = dBodyGetQuaternion(body);
+    const dReal* v = dBodyGetLinearVel(body);
+    const dReal* w = dBodyGetAngularVel(body);
+    BodyState& state = observation_.bodies[b];
+    state.angular_velocity = {w[0], w[1], w[2]};
+    if (member.is_frame) {
+      state.pose.position = {p[0], p[1], p[2]};
+      state.pose.orientation = {q[0], q[1], q[2], q[3]};
+      state.linear_velocity = {v[0], v[1], v[2]};
+      continue;
+    }
+    const dReal* r = dBodyGetRotation(body);  // 3x4, row-major
+    const Vec3& o = member.offset;
+    const Vec3 d{r[0] * o[0] + r[1] * o[1] + r[2] * o[2], r[4] * o[0] + r[5] * o[1] + r[6] * o[2],
+                 r[8] * o[0] + r[9] * o[1] + r[10] * o[2]};
+    state.pose.position = {p[0] + d[0], p[1] + d[1], p[2] + d[2]};
+    state.pose.orientation = multiply({q[0], q[1], q[2], q[3]}, member.rotation);
+    state.linear_velocity = {v[0] + w[1] * d[2] - w[2] * d[1], v[1] + w[2] * d[0] - w[0] * d[2],
+                             v[2] + w[0] * d[1] - w[1] * d[0]};
+  }
+  for (size_t j = 0; j < robot_.joints.size(); ++j) {
+    observation_.joint_positions[j] = joint_position(j);
+  }
+  return observation_;
+}
+
+}  // namespace morphodev::ode

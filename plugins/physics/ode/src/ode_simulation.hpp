@@ -1,0 +1,94 @@
+#pragma once
+
+/// @file
+/// One ODE world simulating one robot on a ground plane.
+
+#include <cstdint>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "body_groups.hpp"
+#include "morphodev/physics.hpp"
+#include "morphodev/robot_instance.hpp"
+#include "ode_parameters.hpp"
+
+namespace morphodev::ode {
+
+/// Velocity and penetration bounds beyond which a state counts as blown up.
+struct SanityLimits {
+  /// Largest plausible linear speed of a body, m/s.
+  double max_linear_speed = 50.0;
+  /// Largest plausible angular speed of a body, rad/s.
+  double max_angular_speed = 500.0;
+  /// Deepest plausible penetration of the ground, m.
+  double max_penetration = 0.05;
+};
+
+/// A Simulation on ODE. Owns its world, spaces and joint groups; not thread-safe, but any
+/// number of them may run on different threads at once.
+class OdeSimulation final : public Simulation {
+ public:
+  /// Builds the robot at its start pose. @throws std::invalid_argument for a robot that
+  /// cannot be built (bad index, non-positive mass or size, zero axis, lower > upper).
+  OdeSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
+                const OdeParameters& parameters);
+  ~OdeSimulation() override;
+  OdeSimulation(const OdeSimulation&) = delete;
+  OdeSimulation& operator=(const OdeSimulation&) = delete;
+
+  /// Sets the servo targets; a non-finite target marks the state insane.
+  void set_targets(const std::vector<double>& targets) override;
+  /// One physics step: servos, collision, QuickStep, sanity check. Does nothing once insane.
+  void step() override;
+  /// The state after the last step, computed lazily once per step.
+  const Observation& observe() override;
+
+ private:
+  struct Servo {
+    dJointID joint = nullptr;
+    bool hinge = true;
+    double gain = 0.0;
+    double max_speed = 0.0;
+    double target = 0.0;
+  };
+  struct GeomInfo {
+    int body = 0;
+    bool collides_with_ground = true;
+  };
+
+  void build_bodies();
+  void build_joints();
+  void collide();
+  void check_sanity();
+  static void near_ground(void* data, dGeomID a, dGeomID b);
+  static void near_self(void* data, dGeomID a, dGeomID b);
+  void add_contacts(dGeomID a, dGeomID b);
+  double joint_position(size_t joint) const;
+
+  RobotInstance robot_;
+  PhysicsSettings settings_;
+  OdeParameters parameters_;
+  SanityLimits limits_;
+  BodyGroups groups_;
+
+  dWorldID world_ = nullptr;
+  dSpaceID robot_space_ = nullptr;
+  dGeomID ground_ = nullptr;
+  dJointGroupID contact_group_ = nullptr;
+  std::vector<dBodyID> ode_bodies_;    // one per group
+  std::vector<dJointID> ode_joints_;   // one per robot joint, null when merged
+  std::vector<dGeomID> ground_geoms_;  // geoms that touch the ground
+  std::vector<GeomInfo> geom_info_;    // indexed by the geom's data pointer
+  std::vector<Servo> servos_;          // one per controlled joint, in controller order
+  std::vector<dContact> contact_buffer_;
+  dSurfaceParameters surface_{};
+
+  std::uint32_t random_state_ = 0;
+  std::int64_t steps_ = 0;
+  Observation observation_;
+  bool observation_stale_ = true;
+  bool sane_ = true;
+};
+
+}  // namespace morphodev::ode
