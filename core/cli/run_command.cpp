@@ -16,6 +16,7 @@ struct RunArguments {
   RunOptions options;
   int runs = 0;
   int only_run = 0;
+  int stop_after = 0;
   bool quiet = false;
   bool analyze = false;
 };
@@ -25,6 +26,7 @@ int run(const RunArguments& arguments) {
   RunOptions options = arguments.options;
   if (arguments.runs > 0) options.runs = arguments.runs;
   if (arguments.only_run > 0) options.only_run = arguments.only_run;
+  if (arguments.stop_after > 0) options.stop_after_generations = arguments.stop_after;
   options.progress = !arguments.quiet;
   options.coordinator = process_coordinator();
   const nlohmann::json document = read_json_file(arguments.file);
@@ -59,6 +61,9 @@ void add_run_command(CLI::App& app, Action& action) {
   command->add_option("--runs", arguments->runs, "Override the number of runs")
       ->check(CLI::PositiveNumber);
   command->add_option("--only-run", arguments->only_run, "Run only run K (1-based)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--stop-after", arguments->stop_after,
+                      "Stop each run cleanly after N new generations (resume later)")
       ->check(CLI::PositiveNumber);
   command->add_flag("--resume", arguments->options.resume, "Continue from the checkpoints");
   command->add_flag("--force", arguments->options.force, "Overwrite an existing output folder");

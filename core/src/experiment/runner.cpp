@@ -110,12 +110,13 @@ RunSummary summary_of(const neat::Population& population, int run, std::uint64_t
 class RunRunner {
  public:
   RunRunner(const ExperimentConfig& config, const Evaluator& evaluator, const fs::path& out,
-            Progress& progress)
+            Progress& progress, std::optional<int> stop_after)
       : config_(config), evaluator_(evaluator), out_(out), progress_(progress),
-        header_(generations_header(*config.robot)) {}
+        header_(generations_header(*config.robot)), stop_after_(stop_after) {}
 
-  /// Runs (or resumes, or finds finished) one run; returns its summary.
-  RunSummary run(int run, int runs) {
+  /// Runs (or resumes, or finds finished) one run; returns its summary, or nothing when it
+  /// stopped early (stop_after).
+  std::optional<RunSummary> run(int run, int runs) {
     const std::uint64_t seed = run_seed(config_.seed, run);
     const fs::path folder = out_ / run_folder_name(run);
     fs::create_directories(folder);
@@ -140,7 +141,10 @@ class RunRunner {
     double final_best = population->generation() > 0 ? last_best(state) : 0.0;
     const auto run_start = std::chrono::steady_clock::now();
     int evaluations_done = 0;
+    int generations_done = 0;
     while (population->generation() < config_.generations) {
+      if (stop_after_ && generations_done >= *stop_after_) return std::nullopt;
+      ++generations_done;
       const auto generation_start = std::chrono::steady_clock::now();
       const int generation = population->generation();
       const MorphologyParameters morphology = evaluator_.morphology_at(generation);
@@ -209,6 +213,7 @@ class RunRunner {
   fs::path out_;
   Progress& progress_;
   std::string header_;
+  std::optional<int> stop_after_;
 };
 
 void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options) {
@@ -316,7 +321,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
                             static_cast<size_t>(threads));
   Evaluator evaluator(config, plugins);
   Progress progress(options.progress && rank == 0);
-  RunRunner runner(config, evaluator, out, progress);
+  RunRunner runner(config, evaluator, out, progress, options.stop_after_generations);
 
   auto mine = [&](int run) {
     return (!options.only_run || run == *options.only_run) && (run - 1) % ranks == rank;
@@ -325,9 +330,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
   synchronised(options.coordinator, true, [&] {
     for (int run = 1; run <= config.runs; ++run) {
       if (!mine(run)) continue;
-      RunSummary result = runner.run(run, config.runs);
-      progress.run_done(config.name, run, config.runs, result.final_best, result.best_ever);
-      summary.runs.push_back(result);
+      const std::optional<RunSummary> result = runner.run(run, config.runs);
+      if (!result) continue;
+      progress.run_done(config.name, run, config.runs, result->final_best, result->best_ever);
+      summary.runs.push_back(*result);
       if (ranks == 1) write_summary_csv(out / "summary.csv", collect_finished(config, out, summary));
     }
   });

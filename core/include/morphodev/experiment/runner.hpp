@@ -43,6 +43,9 @@ struct RunOptions {
   bool force = false;
   /// Progress on stderr: a live line on a terminal, plain lines otherwise; false for silence.
   bool progress = true;
+  /// Stops every run cleanly after this many new generations, leaving its checkpoint to be
+  /// resumed (for batch systems with wall-time limits).
+  std::optional<int> stop_after_generations;
   /// Cooperating processes, or nullptr for a single process.
   RunCoordinator* coordinator = nullptr;
 };

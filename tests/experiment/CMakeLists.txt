@@ -1,0 +1,16 @@
+morphodev_add_test(experiment_tests SOURCES runner_test.cpp evaluator_test.cpp test_support.cpp)
+
+# The real program, killed with SIGKILL mid-run and resumed, ends bit-identical to a clean run.
+add_test(NAME experiment:kill_and_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh $<TARGET_FILE:morphodev>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/resume.json ${CMAKE_CURRENT_BINARY_DIR}/kill_and_resume)
+set_tests_properties(experiment:kill_and_resume PROPERTIES ENVIRONMENT "MORPHODEV_PLUGIN_PATH=")
+
+if(MORPHODEV_WITH_MPI)
+  # Two MPI ranks on loopback give the same files as one process.
+  add_test(NAME experiment:mpi_equals_single_process
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:morphodev>
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.json ${CMAKE_CURRENT_BINARY_DIR}/mpi ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(experiment:mpi_equals_single_process PROPERTIES
+    ENVIRONMENT "MORPHODEV_PLUGIN_PATH=" PROCESSORS 2)
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "morphodev/experiment/config.hpp"
+#include "morphodev/plugin_registry.hpp"
+
+namespace morphodev::testing {
+
+/// The plugins of this build.
+const PluginRegistry& build_plugins();
+
+/// An experiment from tests/experiment/data.
+ExperimentConfig test_experiment(const std::string& file_name);
+
+/// A fresh, empty folder under the build tree for one test.
+std::filesystem::path fresh_folder(const std::string& name);
+
+/// A file's text.
+std::string read_text(const std::filesystem::path& file);
+
+/// generations.csv without its wall-time column.
+std::string generations_without_wall_time(const std::filesystem::path& file);
+
+}  // namespace morphodev::testing
