@@ -1,0 +1,6 @@
+morphodev_add_plugin(morphodev_plugin_development_growth SOURCES growth.cpp)
+
+if(MORPHODEV_BUILD_TESTS)
+  morphodev_add_test(test_plugin_development_growth SOURCES tests/growth_test.cpp)
+  add_dependencies(test_plugin_development_growth morphodev_plugin_development_growth)
+endif()

@@ -1,0 +1,63 @@
+/// @file
+/// development.growth: one morphology parameter goes linearly from a start value to an end
+/// value, reaching it at generation N, then stays (the study's leg growth, 0 -> 0.075 m).
+
+#include <string>
+
+#include "morphodev/plugin.hpp"
+#include "morphodev/schedule.hpp"
+
+namespace {
+
+constexpr const char* kGrowthSchema = R"json({
+  "$schema": "http://json-schema.org/draft-07/schema#",
+  "title": "development.growth parameters",
+  "type": "object",
+  "additionalProperties": false,
+  "properties": {
+    "parameter": {
+      "type": "string",
+      "minLength": 1,
+      "default": "leg_extension",
+      "description": "Name of the robot's morphology parameter that grows"
+    },
+    "start": {
+      "type": "number",
+      "default": 0.0,
+      "description": "Value at generation 0 (robot file units, metres for leg_extension)"
+    },
+    "end": {
+      "type": "number",
+      "default": 0.075,
+      "description": "Value reached at generation N and kept after"
+    },
+    "generations": {
+      "type": "integer",
+      "minimum": 0,
+      "default": 60,
+      "description": "N, the generation at which the end value is reached (0: end from the start)"
+    }
+  }
+})json";
+
+/// value(g) = start + (end - start) * min(g / N, 1) for one named morphology parameter.
+class Growth final : public morphodev::DevelopmentStrategy {
+ public:
+  explicit Growth(const nlohmann::json& params)
+      : parameter_(morphodev::read_parameter_name(params, "leg_extension")),
+        schedule_(morphodev::read_linear_schedule(params, {0.0, 0.075, 60})) {}
+
+  morphodev::MorphologyParameters at(const morphodev::DevelopmentClock& clock) const override {
+    return {{parameter_, schedule_.at(clock.generation)}};
+  }
+
+ private:
+  std::string parameter_;
+  morphodev::LinearSchedule schedule_;
+};
+
+}  // namespace
+
+MORPHODEV_REGISTER_PLUGIN(Growth, "development.growth", "1.0.0", kGrowthSchema,
+                          "A morphology parameter grows linearly from start to end by generation "
+                          "N, then stays (default leg_extension 0 -> 0.075 m by generation 60)")

@@ -1,0 +1,6 @@
+morphodev_add_plugin(morphodev_plugin_development_motion_range SOURCES motion_range.cpp)
+
+if(MORPHODEV_BUILD_TESTS)
+  morphodev_add_test(test_plugin_development_motion_range SOURCES tests/motion_range_test.cpp)
+  add_dependencies(test_plugin_development_motion_range morphodev_plugin_development_motion_range)
+endif()

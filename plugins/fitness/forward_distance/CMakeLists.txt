@@ -1,0 +1,6 @@
+morphodev_add_plugin(morphodev_plugin_fitness_forward_distance SOURCES forward_distance.cpp)
+
+if(MORPHODEV_BUILD_TESTS)
+  morphodev_add_test(test_plugin_fitness_forward_distance SOURCES tests/forward_distance_test.cpp)
+  add_dependencies(test_plugin_fitness_forward_distance morphodev_plugin_fitness_forward_distance)
+endif()

@@ -1,0 +1,7 @@
+# Loader tests against fixture plugins (good and broken on purpose) built into their own folders.
+add_subdirectory(fixtures)
+
+morphodev_add_test(test_plugin_loader SOURCES refusals_test.cpp loading_test.cpp)
+target_compile_definitions(test_plugin_loader PRIVATE
+  MORPHODEV_FIXTURE_PLUGIN_DIR="${MORPHODEV_FIXTURE_PLUGIN_DIR}")
+add_dependencies(test_plugin_loader ${MORPHODEV_FIXTURE_TARGETS})
