@@ -1,0 +1,227 @@
+#include <algorithm>
+#include <array>
+
+#include "morphodev/neat/genome.hpp"
+#include "morphodev/neat/innovation_database.hpp"
+#include "morphodev/neat/rng.hpp"
+
+namespace morphodev::neat {
+namespace {
+
+double clamp(double x, double lo, double hi) {
+  return std::min(hi, std::max(lo, x));
+}
+
+bool computes(const NeuronGene& n) {
+  return n.type == NeuronType::hidden || n.type == NeuronType::output;
+}
+
+}  // namespace
+
+bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng) {
+  std::vector<int> targets;
+  int bias_id = -1;
+  for (const NeuronGene& n : neurons_) {
+    if (computes(n)) targets.push_back(n.id);
+    if (n.type == NeuronType::bias) bias_id = n.id;
+  }
+  if (targets.empty() || neurons_.empty()) return false;
+  const bool recurrent = rng.chance(p.recurrent_prob);
+  const bool loop = recurrent && rng.chance(p.recurrent_loop_prob);
+  for (int attempt = 0; attempt < p.link_tries; ++attempt) {
+    const int to = targets[rng.below(targets.size())];
+    int from = to;
+    if (!loop) {
+      const bool from_bias = bias_id >= 0 && p.mutate_add_link_from_bias_prob > 0.0 &&
+                             rng.chance(p.mutate_add_link_from_bias_prob);
+      from = from_bias ? bias_id : neurons_[rng.below(neurons_.size())].id;
+      if (from == to) continue;
+    }
+    if (has_link(from, to)) continue;
+    const bool cycle = loop || reaches(to, from);
+    if (cycle != recurrent) continue;
+    LinkGene l;
+    l.from = from;
+    l.to = to;
+    l.innovation = innovations.link_innovation(from, to);
+    l.weight = rng.uniform(-p.weight_replacement_max_power, p.weight_replacement_max_power);
+    l.weight = clamp(l.weight, -p.max_weight, p.max_weight);
+    l.recurrent = cycle;
+    add_link(l);
+    return true;
+  }
+  return false;
+}
+
+bool Genome::mutate_remove_link(Rng& rng) {
+  std::vector<std::size_t> enabled;
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].enabled) enabled.push_back(i);
+  }
+  if (enabled.empty()) return false;
+  links_.erase(links_.begin() + static_cast<std::ptrdiff_t>(enabled[rng.below(enabled.size())]));
+  remove_orphan_hidden();
+  return true;
+}
+
+bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng) {
+  if (num_links() == 0) return false;
+  for (int attempt = 0; attempt < p.neuron_tries; ++attempt) {
+    const std::size_t index = rng.below(links_.size());
+    const LinkGene old = links_[index];
+    if (!old.enabled) continue;
+    if (old.from == old.to && !p.split_looped_recurrent) continue;
+    if (old.recurrent && old.from != old.to && !p.split_recurrent) continue;
+    const int id = innovations.split_neuron(old.from, old.to,
+                                            [this](int n) { return find_neuron(n) != nullptr; });
+    links_[index].enabled = false;
+    NeuronGene n;
+    n.id = id;
+    n.type = NeuronType::hidden;
+    n.activation = p.hidden_activation;
+    n.slope = p.activation_slope;
+    add_neuron(n);
+    LinkGene in;
+    in.from = old.from;
+    in.to = id;
+    in.innovation = innovations.link_innovation(in.from, in.to);
+    in.weight = 1.0;
+    add_link(in);
+    LinkGene out;
+    out.from = id;
+    out.to = old.to;
+    out.innovation = innovations.link_innovation(out.from, out.to);
+    out.weight = old.weight;
+    out.recurrent = old.recurrent;
+    add_link(out);
+    return true;
+  }
+  return false;
+}
+
+bool Genome::mutate_remove_simple_neuron(InnovationDatabase& innovations, Rng& rng) {
+  std::vector<int> candidates;
+  for (const NeuronGene& n : neurons_) {
+    if (n.type != NeuronType::hidden) continue;
+    int in = 0, out = 0, other = 0;
+    for (const LinkGene& l : links_) {
+      if (l.from == n.id && l.to == n.id) {
+        ++other;
+      } else if (l.to == n.id) {
+        l.enabled ? ++in : ++other;
+      } else if (l.from == n.id) {
+        l.enabled ? ++out : ++other;
+      }
+    }
+    if (in == 1 && out == 1 && other == 0) candidates.push_back(n.id);
+  }
+  if (candidates.empty()) return false;
+  const int id = candidates[rng.below(candidates.size())];
+  LinkGene in, out;
+  for (const LinkGene& l : links_) {
+    if (l.to == id) in = l;
+    if (l.from == id) out = l;
+  }
+  links_.erase(std::remove_if(links_.begin(), links_.end(),
+                              [id](const LinkGene& l) { return l.from == id || l.to == id; }),
+               links_.end());
+  neurons_.erase(std::remove_if(neurons_.begin(), neurons_.end(),
+                                [id](const NeuronGene& n) { return n.id == id; }),
+                 neurons_.end());
+  if (!has_link(in.from, out.to)) {
+    LinkGene joined;
+    joined.from = in.from;
+    joined.to = out.to;
+    joined.innovation = innovations.link_innovation(joined.from, joined.to);
+    joined.weight = out.weight;
+    joined.recurrent = joined.from == joined.to || reaches(joined.to, joined.from);
+    add_link(joined);
+  }
+  return true;
+}
+
+bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
+  if (links_.empty()) return false;
+  const bool severe = rng.chance(p.mutate_weights_severe_prob);
+  auto change = [&](LinkGene& l) {
+    if (severe) {
+      l.weight = rng.uniform(-p.weight_replacement_max_power, p.weight_replacement_max_power);
+    } else {
+      l.weight += rng.uniform(-p.weight_mutation_max_power, p.weight_mutation_max_power);
+    }
+    l.weight = clamp(l.weight, -p.max_weight, p.max_weight);
+  };
+  bool any = false;
+  for (LinkGene& l : links_) {
+    if (rng.chance(p.weight_mutation_rate)) {
+      change(l);
+      any = true;
+    }
+  }
+  if (!any) change(links_[rng.below(links_.size())]);
+  return true;
+}
+
+bool Genome::mutate_biases(const NeatParameters& p, Rng& rng) {
+  std::vector<std::size_t> targets;
+  for (std::size_t i = 0; i < neurons_.size(); ++i) {
+    if (computes(neurons_[i])) targets.push_back(i);
+  }
+  if (targets.empty()) return false;
+  auto change = [&](NeuronGene& n) {
+    n.bias += rng.uniform(-p.bias_mutation_max_power, p.bias_mutation_max_power);
+    n.bias = clamp(n.bias, p.min_neuron_bias, p.max_neuron_bias);
+  };
+  bool any = false;
+  for (std::size_t i : targets) {
+    if (rng.chance(p.bias_mutation_rate)) {
+      change(neurons_[i]);
+      any = true;
+    }
+  }
+  if (!any) change(neurons_[targets[rng.below(targets.size())]]);
+  return true;
+}
+
+void Genome::mutate(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng) {
+  const std::array<double, 6> weights = {p.mutate_add_neuron_prob, p.mutate_add_link_prob,
+                                         p.mutate_rem_link_prob,   p.mutate_rem_simple_neuron_prob,
+                                         p.mutate_weights_prob,    p.mutate_neuron_biases_prob};
+  double total = 0.0;
+  for (double w : weights) total += w;
+  if (!(total > 0.0)) return;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    double r = rng.uniform() * total;
+    std::size_t op = 0;  // the chosen operator; the last positive one if rounding runs past
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      if (weights[i] <= 0.0) continue;
+      op = i;
+      if (r < weights[i]) break;
+      r -= weights[i];
+    }
+    bool changed = false;
+    switch (op) {
+      case 0:
+        changed = mutate_add_neuron(p, innovations, rng);
+        break;
+      case 1:
+        changed = mutate_add_link(p, innovations, rng);
+        break;
+      case 2:
+        changed = mutate_remove_link(rng);
+        break;
+      case 3:
+        changed = mutate_remove_simple_neuron(innovations, rng);
+        break;
+      case 4:
+        changed = mutate_weights(p, rng);
+        break;
+      default:
+        changed = mutate_biases(p, rng);
+        break;
+    }
+    if (changed) return;
+  }
+}
+
+}  // namespace morphodev::neat

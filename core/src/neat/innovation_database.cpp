@@ -1,0 +1,94 @@
+#include "morphodev/neat/innovation_database.hpp"
+
+#include "morphodev/errors.hpp"
+
+namespace morphodev::neat {
+
+InnovationDatabase::InnovationDatabase(int first_hidden_id) : next_neuron_id_(first_hidden_id) {}
+
+int InnovationDatabase::link_innovation(int from, int to) {
+  const auto key = std::make_pair(from, to);
+  auto it = links_.find(key);
+  if (it != links_.end()) return it->second;
+  links_.emplace(key, next_innovation_);
+  return next_innovation_++;
+}
+
+int InnovationDatabase::split_neuron(int from, int to, const std::function<bool(int)>& taken) {
+  std::vector<int>& ids = splits_[std::make_pair(from, to)];
+  for (int id : ids) {
+    if (!taken(id)) return id;
+  }
+  ids.push_back(next_neuron_id_);
+  return next_neuron_id_++;
+}
+
+void InnovationDatabase::clear() {
+  links_.clear();
+  splits_.clear();
+}
+
+nlohmann::json InnovationDatabase::to_json() const {
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto& [key, innovation] : links_) {
+    links.push_back({key.first, key.second, innovation});
+  }
+  nlohmann::json splits = nlohmann::json::array();
+  for (const auto& [key, ids] : splits_) splits.push_back({key.first, key.second, ids});
+  return {{"next_innovation", next_innovation_},
+          {"next_neuron_id", next_neuron_id_},
+          {"links", links},
+          {"splits", splits}};
+}
+
+InnovationDatabase InnovationDatabase::from_json(const nlohmann::json& j, const std::string& file,
+                                                 const std::string& pointer) {
+  auto integer = [&](const nlohmann::json& v, const std::string& where) {
+    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 2147483647LL) {
+      throw InputError(file, where, "expected a non-negative integer");
+    }
+    return v.get<int>();
+  };
+  if (!j.is_object()) throw InputError(file, pointer, "expected an innovation database object");
+  for (const char* key : {"next_innovation", "next_neuron_id", "links", "splits"}) {
+    if (!j.contains(key)) throw InputError(file, pointer, std::string("missing \"") + key + "\"");
+  }
+  InnovationDatabase db;
+  db.next_innovation_ = integer(j["next_innovation"], pointer + "/next_innovation");
+  db.next_neuron_id_ = integer(j["next_neuron_id"], pointer + "/next_neuron_id");
+  const auto& links = j["links"];
+  if (!links.is_array()) throw InputError(file, pointer + "/links", "expected an array");
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const std::string where = pointer + "/links/" + std::to_string(i);
+    if (!links[i].is_array() || links[i].size() != 3) {
+      throw InputError(file, where, "expected [from, to, innovation]");
+    }
+    const int innovation = integer(links[i][2], where + "/2");
+    if (innovation >= db.next_innovation_) {
+      throw InputError(file, where + "/2", "expected an innovation below next_innovation");
+    }
+    db.links_[{integer(links[i][0], where + "/0"), integer(links[i][1], where + "/1")}] =
+        innovation;
+  }
+  const auto& splits = j["splits"];
+  if (!splits.is_array()) throw InputError(file, pointer + "/splits", "expected an array");
+  for (std::size_t i = 0; i < splits.size(); ++i) {
+    const std::string where = pointer + "/splits/" + std::to_string(i);
+    if (!splits[i].is_array() || splits[i].size() != 3 || !splits[i][2].is_array()) {
+      throw InputError(file, where, "expected [from, to, [neuron ids]]");
+    }
+    std::vector<int> ids;
+    for (std::size_t k = 0; k < splits[i][2].size(); ++k) {
+      const int id = integer(splits[i][2][k], where + "/2/" + std::to_string(k));
+      if (id >= db.next_neuron_id_) {
+        throw InputError(file, where + "/2/" + std::to_string(k),
+                         "expected a neuron id below next_neuron_id");
+      }
+      ids.push_back(id);
+    }
+    db.splits_[{integer(splits[i][0], where + "/0"), integer(splits[i][1], where + "/1")}] = ids;
+  }
+  return db;
+}
+
+}  // namespace morphodev::neat
