@@ -1,0 +1,136 @@
+"""The comparison table: quartiles, p-values checked against independent computations, verdicts."""
+
+import csv
+import math
+from functools import lru_cache
+
+import numpy as np
+
+import synthetic
+from helpers import TempDirCase, run_tool
+
+
+def exact_two_sided_p(a, b):
+    """Exact two-sided Mann-Whitney p-value by counting rank arrangements (no ties)."""
+    n, m = len(a), len(b)
+    u = sum(1 for x in a for y in b if x > y)
+
+    @lru_cache(maxsize=None)
+    def count(n, m, k):  # arrangements of n a's and m b's in which the a's beat k pairs
+        if k < 0:
+            return 0
+        if n == 0 or m == 0:
+            return 1 if k == 0 else 0
+        return count(n - 1, m, k - m) + count(n, m - 1, k)
+
+    total = math.comb(n + m, n)
+    low = sum(count(n, m, k) for k in range(0, u + 1)) / total
+    high = sum(count(n, m, k) for k in range(u, n * m + 1)) / total
+    return min(1.0, 2 * min(low, high))
+
+
+def normal_two_sided_p(a, b):
+    """Normal approximation with average ranks for ties, tie-corrected variance and continuity."""
+    pooled = sorted(a + b)
+    ranks = {}
+    i = 0
+    while i < len(pooled):
+        j = i
+        while j + 1 < len(pooled) and pooled[j + 1] == pooled[i]:
+            j += 1
+        ranks[pooled[i]] = (i + j) / 2 + 1
+        i = j + 1
+    n1, n2, n = len(a), len(b), len(a) + len(b)
+    u1 = sum(ranks[x] for x in a) - n1 * (n1 + 1) / 2
+    u = max(u1, n1 * n2 - u1)
+    ties = sum(pooled.count(v) ** 3 - pooled.count(v) for v in set(pooled))
+    sd = math.sqrt(n1 * n2 / 12 * ((n + 1) - ties / (n * (n - 1))))
+    z = (u - n1 * n2 / 2 - 0.5) / sd
+    return min(1.0, math.erfc(z / math.sqrt(2)))
+
+
+class SuiteTable(TempDirCase):
+    """One synthetic suite with known differences, analysed once."""
+
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.finals = synthetic.suite_finals()
+        synthetic.write_suite(cls.tmp / "suite")
+        cls.result = run_tool("analyze.py", cls.tmp / "suite", "--out", cls.tmp / "out")
+        with open(cls.tmp / "out" / "results_table.csv", encoding="utf-8") as f:
+            cls.rows = {r["condition"]: r for r in csv.DictReader(f)}
+
+    def test_exit_code_is_zero(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+
+    def test_every_condition_has_a_row(self):
+        self.assertEqual(set(self.rows), set(self.finals))
+
+    def test_median_and_quartiles_match_the_runs(self):
+        for name, values in self.finals.items():
+            q25, med, q75 = np.percentile(values, [25, 50, 75])
+            row = self.rows[name]
+            self.assertAlmostEqual(float(row["median"]), med, places=5, msg=name)
+            self.assertAlmostEqual(float(row["q25"]), q25, places=5, msg=name)
+            self.assertAlmostEqual(float(row["q75"]), q75, places=5, msg=name)
+            self.assertEqual(int(row["n"]), len(values))
+
+    def test_p_values_without_ties_match_the_exact_rank_sum_distribution(self):
+        base = self.finals["nodev"]
+        for name in ("growth_60", "mr_60", "growth_20"):
+            expected = exact_two_sided_p(self.finals[name], base)
+            self.assertAlmostEqual(float(self.rows[name]["p_value"]) / expected, 1.0, places=4,
+                                   msg=name)
+
+    def test_p_value_with_ties_matches_the_normal_approximation(self):
+        expected = normal_two_sided_p(self.finals["mr_20"], self.finals["nodev"])
+        self.assertAlmostEqual(float(self.rows["mr_20"]["p_value"]) / expected, 1.0, places=4)
+
+    def test_verdicts_follow_the_known_differences(self):
+        self.assertEqual(self.rows["nodev"]["verdict"], "baseline")
+        self.assertEqual(self.rows["growth_60"]["verdict"], "better than NoDev")
+        self.assertEqual(self.rows["mr_60"]["verdict"], "worse than NoDev")
+        self.assertEqual(self.rows["growth_20"]["verdict"], "not significant")
+
+    def test_markdown_table_is_written_and_printed(self):
+        md = (self.tmp / "out" / "results_table.md").read_text(encoding="utf-8")
+        self.assertIn("| condition | n | median (m) | q25 (m) | q75 (m) | p-value | verdict |", md)
+        for label in ("NoDev", "Growth-20", "Growth-60", "MR-20", "MR-60"):
+            self.assertIn(f"| {label} |", md)
+            self.assertIn(f"| {label} |", self.result.stdout)
+        self.assertIn("better than NoDev", md)
+
+    def test_a_chosen_baseline_replaces_nodev(self):
+        result = run_tool("analyze.py", self.tmp / "suite", "--baseline", "growth_60", "--out",
+                          self.tmp / "out_growth")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(self.tmp / "out_growth" / "results_table.csv", encoding="utf-8") as f:
+            rows = {r["condition"]: r for r in csv.DictReader(f)}
+        self.assertEqual(rows["growth_60"]["verdict"], "baseline")
+        self.assertEqual(rows["nodev"]["verdict"], "worse than Growth-60")
+        expected = exact_two_sided_p(self.finals["nodev"], self.finals["growth_60"])
+        self.assertAlmostEqual(float(rows["nodev"]["p_value"]) / expected, 1.0, places=4)
+
+
+class Verdicts(TempDirCase):
+    """The verdict rules themselves, on the module."""
+
+    def test_direction_comes_from_the_medians(self):
+        from morphodev_analysis import stats
+        self.assertEqual(stats.verdict(0.01, 2.0, 1.0, 90, 10, 10, 0.05, "NoDev"),
+                         "better than NoDev")
+        self.assertEqual(stats.verdict(0.01, 0.5, 1.0, 90, 10, 10, 0.05, "NoDev"),
+                         "worse than NoDev")
+        self.assertEqual(stats.verdict(0.06, 2.0, 1.0, 90, 10, 10, 0.05, "NoDev"),
+                         "not significant")
+
+    def test_constant_samples_are_not_significant(self):
+        from morphodev_analysis import stats
+        _, p, _ = stats.mann_whitney([1.0, 1.0, 1.0], [1.0, 1.0])
+        self.assertEqual(p, 1.0)
+
+
+if __name__ == "__main__":
+    import unittest
+    unittest.main()
