@@ -1,0 +1,1 @@
+morphodev_add_test(robot_tests SOURCES robot_model_test.cpp robot_resolve_test.cpp)
