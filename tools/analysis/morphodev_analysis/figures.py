@@ -136,7 +136,8 @@ def final_boxplot(experiments, table, colours, baseline, out_dir, stem, title):
     axes[0][0].set_ylim(lo - 2 * pad, hi + 4 * pad)
     axes[0][0].set_ylabel("Final best fitness:\ndistance travelled (m)")
     if base is not None:
-        note = (f"vs {style.label(baseline)}, two-sided Mann–Whitney: "
+        sep = "\n" if sum(widths) <= 4 else " "
+        note = (f"vs {style.label(baseline)}, two-sided Mann–Whitney:{sep}"
                 f"* p < 0.05, ** p < 0.01, *** p < 0.001, n.s. not significant")
         fig.text(0.5, -0.02, note, ha="center", va="top", fontsize=7, color="#444444")
     fig.suptitle(title, fontsize=9)

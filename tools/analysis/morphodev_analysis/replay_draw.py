@@ -136,7 +136,7 @@ def gif(scene, out_path, fps):
     writer = gif_writer(fps)
     if writer is None:
         return None
-    fig = plt.figure(figsize=(4.0, 3.4))
+    fig = plt.figure(figsize=(4.8, 3.6))
     ax = fig.add_subplot(1, 1, 1, projection="3d")
     fig.subplots_adjust(left=0, right=1, top=1, bottom=0.06)
 
@@ -145,6 +145,6 @@ def gif(scene, out_path, fps):
         return []
 
     anim = animation.FuncAnimation(fig, update, frames=len(scene.times), blit=False)
-    anim.save(out_path, writer=writer, dpi=90)
+    anim.save(out_path, writer=writer, dpi=100)
     plt.close(fig)
     return out_path
