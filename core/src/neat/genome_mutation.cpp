@@ -128,6 +128,9 @@ bool Genome::mutate_remove_simple_neuron(InnovationDatabase& innovations, Rng& r
   neurons_.erase(std::remove_if(neurons_.begin(), neurons_.end(),
                                 [id](const NeuronGene& n) { return n.id == id; }),
                  neurons_.end());
+  for (LinkGene& l : links_) {
+    if (l.from == in.from && l.to == out.to) l.enabled = true;  // e.g. the link it once split
+  }
   if (!has_link(in.from, out.to)) {
     LinkGene joined;
     joined.from = in.from;

@@ -109,7 +109,8 @@ class Genome {
   /// Splits a random enabled link a->b: disables it, adds neuron n, links a->n (weight 1) and
   /// n->b (the old weight).
   bool mutate_add_neuron(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng);
-  /// Removes a hidden neuron with exactly one incoming and one outgoing link, joining its ends.
+  /// Removes a hidden neuron with exactly one incoming and one outgoing link, joining its ends
+  /// (re-enabling the link between them if it exists, else adding it with the outgoing weight).
   bool mutate_remove_simple_neuron(InnovationDatabase& innovations, Rng& rng);
   /// Perturbs (or, with mutate_weights_severe_prob, replaces) each link weight with
   /// weight_mutation_rate, at least one; clamps to +-max_weight.
