@@ -1,0 +1,218 @@
+/// @file
+/// `morphodev bench neat TASK [--runs N] [--seed S] [--json]`: the NEAT benchmarks of Stanley &
+/// Miikkulainen 2002 (xor, pole, pole-nv) and the core's own time per generation (epoch).
+/// Runs are independent and run in parallel; each is deterministic for its seed, so the figures
+/// (timings aside) do not depend on the number of threads.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "morphodev/errors.hpp"
+#include "morphodev/neat/benchmarks.hpp"
+
+namespace morphodev::cli {
+namespace {
+
+namespace nb = morphodev::neat::bench;
+
+struct BenchNeatOptions {
+  std::string task;
+  int runs = 0;  // 0: the task's default
+  std::uint64_t seed = 1;
+  int max_generations = 0;  // 0: the task's default
+  int threads = 0;          // 0: all cores
+  bool json = false;
+};
+
+/// Paper figures (Stanley & Miikkulainen 2002), REFERENCE.md.
+struct Paper {
+  double evaluations;
+  const char* failures;
+  const char* hidden;
+};
+
+struct Summary {
+  int runs = 0;
+  int solved = 0;
+  double mean = 0, sd = 0, median = 0, worst = 0;
+  double generations = 0;
+  double hidden = 0, links = 0;
+};
+
+Summary summarise(const std::vector<nb::RunResult>& results) {
+  Summary s;
+  s.runs = static_cast<int>(results.size());
+  std::vector<double> evals;
+  for (const auto& r : results) {
+    if (!r.solved) continue;
+    ++s.solved;
+    evals.push_back(static_cast<double>(r.evaluations));
+    s.generations += r.generations;
+    s.hidden += r.hidden;
+    s.links += r.links;
+  }
+  if (s.solved == 0) return s;
+  const double n = s.solved;
+  for (double e : evals) s.mean += e / n;
+  for (double e : evals) s.sd += (e - s.mean) * (e - s.mean);
+  s.sd = s.solved > 1 ? std::sqrt(s.sd / (n - 1)) : 0.0;
+  std::sort(evals.begin(), evals.end());
+  s.median = evals.size() % 2 ? evals[evals.size() / 2]
+                              : 0.5 * (evals[evals.size() / 2 - 1] + evals[evals.size() / 2]);
+  s.worst = evals.back();
+  s.generations /= n;
+  s.hidden /= n;
+  s.links /= n;
+  return s;
+}
+
+std::string fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
+  return buffer;
+}
+
+void row(const std::string& name, const std::string& ours, const std::string& paper) {
+  std::printf("  %-32s %16s %16s\n", name.c_str(), ours.c_str(), paper.c_str());
+}
+
+int run_task(const BenchNeatOptions& o) {
+  const bool is_xor = o.task == "xor";
+  const bool velocities = o.task == "pole";
+  const int runs = o.runs > 0 ? o.runs : (o.task == "pole-nv" ? 20 : 100);
+  const int max_generations = o.max_generations > 0 ? o.max_generations
+                                                    : (is_xor       ? 100
+                                                       : velocities ? 200
+                                                                    : 1000);
+  const neat::NeatParameters p = is_xor       ? nb::xor_parameters()
+                                 : velocities ? nb::pole_parameters()
+                                              : nb::pole_nv_parameters();
+  const Paper paper = is_xor       ? Paper{4755, "0", "2.35"}
+                      : velocities ? Paper{3600, "0", "-"}
+                                   : Paper{33184, "-", "-"};
+  std::vector<nb::RunResult> results(static_cast<std::size_t>(runs));
+  tbb::parallel_for(0, runs, [&](int r) {
+    const std::uint64_t seed = nb::run_seed(o.seed, r);
+    results[static_cast<std::size_t>(r)] = is_xor
+                                               ? nb::run_xor(p, seed, max_generations)
+                                               : nb::run_pole(p, seed, max_generations, velocities);
+  });
+  const Summary s = summarise(results);
+  if (o.json) {
+    nlohmann::json per_run = nlohmann::json::array();
+    for (const auto& r : results) {
+      per_run.push_back({{"seed", r.seed},
+                         {"solved", r.solved},
+                         {"evaluations", r.evaluations},
+                         {"generations", r.generations},
+                         {"hidden", r.hidden},
+                         {"links", r.links}});
+    }
+    nlohmann::json out = {{"task", o.task},
+                          {"runs", runs},
+                          {"seed", o.seed},
+                          {"max_generations", max_generations},
+                          {"solved", s.solved},
+                          {"failures", runs - s.solved},
+                          {"evaluations_mean", s.mean},
+                          {"evaluations_sd", s.sd},
+                          {"evaluations_median", s.median},
+                          {"evaluations_worst", s.worst},
+                          {"generations_mean", s.generations},
+                          {"hidden_mean", s.hidden},
+                          {"links_mean", s.links},
+                          {"paper_evaluations_mean", paper.evaluations},
+                          {"parameters", p.to_json()},
+                          {"per_run", per_run}};
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  std::printf("NEAT benchmark %s: %d runs, seed %llu, population %d, at most %d generations\n",
+              o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), p.population_size,
+              max_generations);
+  row("", "morphodev", "Stanley 2002");
+  row("solved runs", std::to_string(s.solved) + "/" + std::to_string(runs),
+      is_xor ? "100/100" : "-");
+  row("failures", std::to_string(runs - s.solved), paper.failures);
+  row("evaluations to solve, mean", fixed(s.mean, 0), fixed(paper.evaluations, 0));
+  row("evaluations to solve, SD", fixed(s.sd, 0), "-");
+  row("evaluations to solve, median", fixed(s.median, 0), "-");
+  row("evaluations to solve, worst", fixed(s.worst, 0), "-");
+  row("generations, mean", fixed(s.generations, 2), "-");
+  row("hidden neurons of solutions", fixed(s.hidden, 2), paper.hidden);
+  row("enabled links of solutions", fixed(s.links, 2), "-");
+  std::printf("  (means over solved runs; evaluations counted in evaluation order%s)\n",
+              o.task == "pole-nv" ? ", whole generations" : "");
+  return 0;
+}
+
+int run_epoch_timing(const BenchNeatOptions& o) {
+  const int generations = o.max_generations > 0 ? o.max_generations : 100;
+  nlohmann::json rows = nlohmann::json::array();
+  if (!o.json) {
+    std::printf(
+        "NEAT core time per generation (epoch: sharing, selection, reproduction, "
+        "speciation), study parameters, XOR fitness, %d generations, seed %llu\n",
+        generations, static_cast<unsigned long long>(o.seed));
+    std::printf("  %-12s %18s %22s\n", "population", "ms per epoch", "largest genome (neurons)");
+  }
+  for (int size : {50, 150}) {
+    neat::NeatParameters p;
+    p.population_size = size;
+    const nb::EpochTiming t = nb::time_epochs(p, o.seed, generations);
+    rows.push_back({{"population_size", size},
+                    {"generations", generations},
+                    {"ms_per_epoch", t.mean_seconds * 1e3},
+                    {"final_max_neurons", t.final_max_neurons}});
+    if (!o.json) {
+      std::printf("  %-12d %18.3f %22d\n", size, t.mean_seconds * 1e3, t.final_max_neurons);
+    }
+  }
+  if (o.json) std::cout << nlohmann::json{{"task", "epoch"}, {"timings", rows}}.dump(2) << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_neat_command(CLI::App& bench, Action& action) {
+  auto options = std::make_shared<BenchNeatOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "neat",
+      "NEAT benchmarks against Stanley & Miikkulainen 2002 (xor, pole, pole-nv) and the "
+      "core's time per generation (epoch)");
+  cmd->add_option("task", options->task, "xor, pole (with velocities), pole-nv, or epoch")
+      ->required()
+      ->check(CLI::IsMember({"xor", "pole", "pole-nv", "epoch"}));
+  cmd->add_option("--runs", options->runs, "independent runs (default 100; pole-nv 20)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", options->seed, "seed of the first run; run k uses splitmix64(seed+k)");
+  cmd->add_option("--max-generations", options->max_generations,
+                  "generation limit per run (default xor 100, pole 200, pole-nv 1000; epoch: "
+                  "generations timed, default 100)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", options->threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", options->json, "print the figures as one JSON object");
+  cmd->callback([options, &action] {
+    action = [options]() {
+      std::unique_ptr<tbb::global_control> limit;
+      if (options->threads > 0) {
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<std::size_t>(options->threads));
+      }
+      return options->task == "epoch" ? run_epoch_timing(*options) : run_task(*options);
+    };
+  });
+}
+
+}  // namespace morphodev::cli

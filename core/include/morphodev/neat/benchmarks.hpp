@@ -1,0 +1,99 @@
+#pragma once
+
+/// @file
+/// The NEAT benchmarks of Stanley & Miikkulainen 2002: XOR and double pole balancing with and
+/// without velocities, plus the NEAT core's own time per generation. Used by
+/// `morphodev bench neat TASK`; each run is deterministic for its seed.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "morphodev/neat/genome.hpp"
+#include "morphodev/neat/parameters.hpp"
+
+namespace morphodev::neat::bench {
+
+/// Outcome of one benchmark run.
+struct RunResult {
+  /// The run's seed.
+  std::uint64_t seed = 0;
+  /// A solution was found within the generation limit.
+  bool solved = false;
+  /// Evaluations until the first solution (counted in evaluation order), or all spent.
+  long long evaluations = 0;
+  /// Generations evaluated (the solving one included).
+  int generations = 0;
+  /// Hidden neurons of the solution (of the last best when unsolved).
+  int hidden = 0;
+  /// Enabled links of the solution.
+  int links = 0;
+  /// The solution (or the last generation's best), for inspection.
+  Genome solution;
+};
+
+/// The 2002 paper's XOR setting in this core's terms: population 150, steepened sigmoid
+/// (slope 4.9), c1 = c2 = 1, c3 = 0.4, threshold 3, stagnation 15, add-node 0.03,
+/// add-link 0.05, weights 0.8.
+NeatParameters xor_parameters();
+/// Double pole balancing with velocities (Markovian): population 150.
+NeatParameters pole_parameters();
+/// Double pole balancing without velocities (damped fitness): population 150, recurrence.
+NeatParameters pole_nv_parameters();
+
+/// XOR fitness of a genome: (4 - sum |output - target|)^2 over the four patterns, network
+/// flushed and settled for each; `solved` is set when every output is on the right side of 0.5.
+double xor_fitness(const Genome& genome, bool& solved);
+/// One XOR run: evolve until a genome solves XOR or max_generations pass.
+RunResult run_xor(const NeatParameters& parameters, std::uint64_t seed, int max_generations);
+
+/// Cart with two poles (Wieland 1991; the constants and equations of the NEAT paper's
+/// implementation): cart 1 kg, poles 0.1 kg / 1 m and 0.01 kg / 0.1 m, pole hinge friction
+/// 2e-6, force +-10 N, fourth-order Runge-Kutta with 0.01 s, two integration steps per action.
+class DoublePole {
+ public:
+  /// State: x, x', theta1, theta1', theta2, theta2' (m, m/s, rad, rad/s).
+  using State = std::array<double, 6>;
+  /// The standard start: long pole at 4.5 degrees (0.07854 rad), everything else 0.
+  static State standard_start();
+  /// A cart in `state`.
+  explicit DoublePole(const State& state = standard_start());
+  /// Applies force (action - 0.5) * 20 N for 0.02 s; action is clamped to [0, 1].
+  void step(double action);
+  /// The cart left the track (|x| > 2.4 m) or a pole passed 36 degrees.
+  bool failed() const;
+  /// Current state.
+  const State& state() const { return state_; }
+
+ private:
+  State derivatives(double force, const State& s) const;
+  State state_;
+};
+
+/// One double pole run. With velocities: fitness = steps balanced (max 100,000), solved at
+/// 100,000. Without: Gruau's damped fitness over 1,000 steps; each generation's champion is
+/// tested for 100,000 steps and then for generalisation (balances 1,000 steps from at least
+/// 200 of 625 start states); evaluations count whole generations.
+RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max_generations,
+                   bool velocities);
+
+/// Time of Population::epoch() alone (selection, reproduction, speciation).
+struct EpochTiming {
+  /// Population size measured.
+  int population_size = 0;
+  /// Generations timed.
+  int generations = 0;
+  /// Mean seconds per epoch().
+  double mean_seconds = 0.0;
+  /// Neurons of the last generation's largest genome (growth makes later epochs slower).
+  int final_max_neurons = 0;
+};
+/// Times `generations` epochs of a population with `parameters` (fitness: XOR, outside the
+/// timing) from `seed`.
+EpochTiming time_epochs(const NeatParameters& parameters, std::uint64_t seed, int generations);
+
+/// The seed of run `run` of a benchmark started with `seed` (splitmix64 of seed + run).
+std::uint64_t run_seed(std::uint64_t seed, int run);
+
+}  // namespace morphodev::neat::bench
