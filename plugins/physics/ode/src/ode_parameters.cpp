@@ -13,6 +13,8 @@ const char* const kParametersSchema = R"json({
   "type": "object",
   "additionalProperties": false,
   "properties": {
+    "solver": {"type": "string", "enum": ["quickstep", "direct"], "default": "quickstep",
+      "description": "quickstep: iterative dWorldQuickStep; direct: exact, slower dWorldStep"},
     "solver_iterations": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 20,
       "description": "dWorldQuickStep iterations per physics step"},
     "sor": {"type": "number", "exclusiveMinimum": 0, "maximum": 2, "default": 1.3,
@@ -27,9 +29,9 @@ const char* const kParametersSchema = R"json({
       "description": "most contact points per geom pair"},
     "contact_erp": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.2,
       "description": "contact error reduction parameter"},
-    "contact_cfm": {"type": "number", "minimum": 0, "maximum": 1, "default": 1e-4,
+    "contact_cfm": {"type": "number", "minimum": 0, "maximum": 1, "default": 1e-3,
       "description": "contact constraint force mixing (softness)"},
-    "contact_surface_layer": {"type": "number", "minimum": 0, "maximum": 0.01, "default": 0.0005,
+    "contact_surface_layer": {"type": "number", "minimum": 0, "maximum": 0.01, "default": 0.0001,
       "description": "penetration in m allowed without correction"},
     "self_collision": {"type": "boolean", "default": false,
       "description": "also collide robot bodies that no joint connects"},
@@ -85,17 +87,10 @@ bool read_bool(const nlohmann::json& params, const std::string& key, bool fallba
 OdeParameters parse_parameters(const nlohmann::json& params) {
   if (params.is_null()) return OdeParameters{};
   if (!params.is_object()) throw InputError(kFile, "", "an object of parameters");
-  static const char* const known[] = {"solver_iterations",
-                                      "sor",
-                                      "erp",
-                                      "cfm",
-                                      "friction",
-                                      "max_contacts",
-                                      "contact_erp",
-                                      "contact_cfm",
-                                      "contact_surface_layer",
-                                      "self_collision",
-                                      "merge_locked_joints"};
+  static const char* const known[] = {
+      "solver",         "solver_iterations",  "sor",         "erp",         "cfm",
+      "friction",       "max_contacts",       "contact_erp", "contact_cfm", "contact_surface_layer",
+      "self_collision", "merge_locked_joints"};
   for (const auto& item : params.items()) {
     bool found = false;
     for (const char* name : known) found = found || item.key() == name;
@@ -103,6 +98,12 @@ OdeParameters parse_parameters(const nlohmann::json& params) {
   }
   const double inf = HUGE_VAL;
   OdeParameters p;
+  if (const auto it = params.find("solver"); it != params.end()) {
+    if (!it->is_string() || (*it != "quickstep" && *it != "direct")) {
+      fail("solver", "\"quickstep\" or \"direct\"");
+    }
+    p.direct_solver = *it == "direct";
+  }
   p.solver_iterations = read_integer(params, "solver_iterations", p.solver_iterations, 1, 1000);
   p.sor = read_number(params, "sor", p.sor, 0.0, 2.0, true);
   p.erp = read_number(params, "erp", p.erp, 0.0, 1.0);

@@ -12,6 +12,8 @@ extern const char* const kParametersSchema;
 
 /// The plugin parameters, typed. Defaults let the quadruped stand still on the ground.
 struct OdeParameters {
+  /// Use ODE's exact (Dantzig LCP) dWorldStep instead of the iterative dWorldQuickStep.
+  bool direct_solver = false;
   /// dWorldQuickStep iterations per physics step.
   int solver_iterations = 20;
   /// Successive over-relaxation factor of QuickStep (dWorldSetQuickStepW).
@@ -27,9 +29,9 @@ struct OdeParameters {
   /// Error reduction parameter of contacts (softness).
   double contact_erp = 0.2;
   /// Constraint force mixing of contacts (softness).
-  double contact_cfm = 1e-4;
+  double contact_cfm = 1e-3;
   /// Penetration depth allowed without correction, in m (dWorldSetContactSurfaceLayer).
-  double contact_surface_layer = 0.0005;
+  double contact_surface_layer = 0.0001;
   /// Also collide robot bodies that no joint connects.
   bool self_collision = false;
   /// Build each group of bodies joined by locked joints as one ODE body (faster).

@@ -190,12 +190,14 @@ void OdeSimulation::build_joints() {
       dJointSetHingeAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
       if (joint.lower > -kPi) dJointSetHingeParam(id, dParamLoStop, joint.lower);
       if (joint.upper < kPi) dJointSetHingeParam(id, dParamHiStop, joint.upper);
+      dJointSetHingeParam(id, dParamStopCFM, 0.0);  // hard stops, even against the motor
     } else {
       id = dJointCreateSlider(world_, nullptr);
       dJointAttach(id, child, parent);
       dJointSetSliderAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
       if (std::isfinite(joint.lower)) dJointSetSliderParam(id, dParamLoStop, joint.lower);
       if (std::isfinite(joint.upper)) dJointSetSliderParam(id, dParamHiStop, joint.upper);
+      dJointSetSliderParam(id, dParamStopCFM, 0.0);
     }
     ode_joints_[j] = id;
   }
@@ -252,7 +254,11 @@ void OdeSimulation::step() {
   collide();
   {
     RandomScope random(random_state_);
-    dWorldQuickStep(world_, settings_.step);
+    if (parameters_.direct_solver) {
+      dWorldStep(world_, settings_.step);
+    } else {
+      dWorldQuickStep(world_, settings_.step);
+    }
   }
   dJointGroupEmpty(contact_group_);
   check_sanity();
