@@ -97,6 +97,13 @@ nlohmann::json Genome::to_json() const {
 Genome Genome::from_json(const nlohmann::json& j, const std::string& file,
                          const std::string& pointer) {
   if (!j.is_object()) throw InputError(file, pointer, "expected a genome object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& key = it.key();
+    if (key != "$schema" && key != "format" && key != "version" && key != "neurons" &&
+        key != "links") {
+      throw InputError(file, pointer + "/" + key, "unknown key in a genome");
+    }
+  }
   for (const char* key : {"neurons", "links"}) {
     if (!j.contains(key) || !j[key].is_array()) {
       throw InputError(file, pointer + "/" + key, "expected an array");
