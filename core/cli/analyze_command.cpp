@@ -75,13 +75,7 @@ int run_program(const std::vector<std::string>& command) {
 }
 
 int analyze(const AnalyzeArguments& arguments) {
-  const fs::path script = find_analysis_dir() / "analyze.py";
-  if (access(kPython, X_OK) != 0) {
-    throw std::runtime_error(std::string("analyze: ") + kPython +
-                             " not found (install Debian's python3 with numpy, scipy, pandas, "
-                             "matplotlib)");
-  }
-  std::vector<std::string> command{kPython, script.string(), arguments.folder};
+  std::vector<std::string> extra;
   const std::pair<const char*, const std::string*> options[] = {
       {"--baseline", &arguments.baseline},
       {"--conditions", &arguments.conditions},
@@ -90,14 +84,26 @@ int analyze(const AnalyzeArguments& arguments) {
       {"--alpha", &arguments.alpha}};
   for (const auto& [flag, value] : options) {
     if (!value->empty()) {
-      command.emplace_back(flag);
-      command.push_back(*value);
+      extra.emplace_back(flag);
+      extra.push_back(*value);
     }
   }
-  return run_program(command);
+  return run_analysis(arguments.folder, extra);
 }
 
 }  // namespace
+
+int run_analysis(const fs::path& results, const std::vector<std::string>& arguments) {
+  const fs::path script = find_analysis_dir() / "analyze.py";
+  if (access(kPython, X_OK) != 0) {
+    throw std::runtime_error(std::string("analyze: ") + kPython +
+                             " not found (install Debian's python3 with numpy, scipy, pandas, "
+                             "matplotlib)");
+  }
+  std::vector<std::string> command{kPython, script.string(), results.string()};
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  return run_program(command);
+}
 
 void add_analyze_command(CLI::App& app, Action& action) {
   auto arguments = std::make_shared<AnalyzeArguments>();
