@@ -84,7 +84,7 @@ def main(argv=None):
         names = [e.name for e in experiments]
     else:
         study_found = [n for n in names if n in STUDY_CONDITIONS]
-        if study_found and len(experiments) > 1:
+        if any(n != "nodev" for n in study_found):
             absent = [n for n in STUDY_CONDITIONS if n not in names]
             if absent:
                 notes.append(f"study conditions without results: "
