@@ -1,0 +1,98 @@
+#include "implicit_euler.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace morphodev::simbody {
+namespace {
+
+/// A copy of a Simbody matrix in Eigen form.
+Eigen::MatrixXd dense(const SimTK::Matrix& m) {
+  Eigen::MatrixXd out(m.nrow(), m.ncol());
+  if (m.hasContiguousData()) {
+    // Simbody stores a plain Matrix column by column, like Eigen.
+    out = Eigen::Map<const Eigen::MatrixXd>(m.getContiguousScalarData(), m.nrow(), m.ncol());
+  } else {
+    for (int i = 0; i < m.nrow(); ++i)
+      for (int j = 0; j < m.ncol(); ++j) out(i, j) = m(i, j);
+  }
+  return out;
+}
+
+}  // namespace
+
+void ImplicitEuler::step(SimTK::State& state, double h) {
+  const SimTK::MultibodySystem& system = model_.system;
+  const SimTK::SimbodyMatterSubsystem& matter = model_.matter;
+  system.realize(state, SimTK::Stage::Acceleration);
+  const int n = state.getNU();
+  const SimTK::Vector& udot = state.getUDot();
+  const SimTK::Vector& u = state.getU();
+  matter.calcM(state, mass_);
+  u0_.resize(n);
+  udot_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    u0_[i] = u[i];
+    udot_[i] = udot[i];
+  }
+  a_ = dense(mass_);
+  rhs_ = h * (a_ * udot_);
+  // Servos: torque = k_v (target - u) while unsaturated, damping k_v.
+  const double kv = model_.servo_velocity_gain;
+  for (const ServoChannel& channel : model_.servos->channels()) {
+    const int i = channel.body.getFirstUIndex(state);
+    if (std::abs(kv * (channel.target_speed - u[i])) < channel.max_effort) a_(i, i) += h * kv;
+  }
+  // Joint limit stops: f = -k x (1 + d qdot) beyond a limit.
+  for (const ModelJoint& joint : model_.joints) {
+    if (joint.kind == MobilizerKind::kWeld) continue;
+    const int i = joint.child.getFirstUIndex(state);
+    const double q = joint.child.getOneQ(state, SimTK::MobilizerQIndex(0));
+    const double x = q > joint.upper ? q - joint.upper : (q < joint.lower ? q - joint.lower : 0.0);
+    if (x == 0.0) continue;
+    const double d = model_.limit_dissipation;
+    const double k = model_.limit_stiffness * std::max(0.0, 1.0 + (x > 0 ? d : -d) * u[i]);
+    const double c = model_.limit_stiffness * std::abs(x) * d;
+    a_(i, i) += h * c + h * h * k;
+    rhs_[i] -= h * h * k * u[i];
+  }
+  // Contacts: normal stiffness and damping along world z, friction damping along x and y.
+  model_.contact_model->linearize(state, contacts_);
+  if (!contacts_.empty()) {
+    contact_bodies_.clear();
+    contact_stations_.clear();
+    for (const ContactJacobian& c : contacts_) {
+      contact_bodies_.push_back(c.body);
+      contact_stations_.push_back(c.station);
+    }
+    matter.calcStationJacobian(state, contact_bodies_, contact_stations_, jacobian_);
+    const Eigen::MatrixXd j = dense(jacobian_);
+    // Weights per Jacobian row: x and y friction damping, z normal damping and stiffness.
+    weights_.resize(j.rows());
+    for (size_t c = 0; c < contacts_.size(); ++c) {
+      const ContactJacobian& cj = contacts_[c];
+      const Eigen::Index row = 3 * static_cast<Eigen::Index>(c);
+      weights_[row] = weights_[row + 1] = h * cj.tangent_damping;
+      weights_[row + 2] = h * cj.normal_damping + h * h * cj.normal_stiffness;
+      rhs_ -= (h * h * cj.normal_stiffness * j.row(row + 2).dot(u0_)) * j.row(row + 2).transpose();
+    }
+    a_.noalias() += j.transpose() * weights_.asDiagonal() * j;
+  }
+  solver_.compute(a_);
+  if (solver_.info() != Eigen::Success) throw std::runtime_error("singular step matrix");
+  const Eigen::VectorXd du = solver_.solve(rhs_);
+  u_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(du[i])) throw std::runtime_error("non-finite velocity update");
+    u_[i] = u0_[i] + du[i];
+  }
+  state.updU() = u_;
+  matter.multiplyByN(state, false, u_, qdot_);
+  SimTK::Vector q = state.getQ();
+  q += h * qdot_;
+  state.updQ() = q;
+  matter.normalizeQuaternions(state);
+  state.updTime() = state.getTime() + h;
+}
+
+}  // namespace morphodev::simbody

@@ -1,0 +1,227 @@
+#include "simbody_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace morphodev::simbody {
+namespace {
+
+SimTK::Vec3 to_simtk(const Vec3& v) {
+  return SimTK::Vec3(v[0], v[1], v[2]);
+}
+
+SimTK::Transform start_transform(const BodyInstance& body) {
+  const Quaternion& q = body.pose.orientation;
+  return SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(q[0], q[1], q[2], q[3])),
+                          to_simtk(body.pose.position));
+}
+
+void check_body(const BodyInstance& body, size_t index) {
+  const std::string where = "body " + std::to_string(index) + " '" + body.name + "'";
+  if (!(body.mass > 0.0) || !std::isfinite(body.mass)) {
+    throw std::invalid_argument(where + ": mass must be positive");
+  }
+  for (double extent : body.size) {
+    if (!(extent > 0.0) || !std::isfinite(extent)) {
+      throw std::invalid_argument(where + ": box size must be positive");
+    }
+  }
+  const Quaternion& q = body.pose.orientation;
+  const double norm = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!(norm > 1e-12) || !std::isfinite(norm)) {
+    throw std::invalid_argument(where + ": orientation is not a rotation");
+  }
+}
+
+SimTK::Body::Rigid rigid_body(const BodyInstance& body) {
+  const SimTK::Vec3 half = to_simtk(body.size) / 2.0;
+  const SimTK::UnitInertia unit = SimTK::UnitInertia::brick(half[0], half[1], half[2]);
+  return SimTK::Body::Rigid(SimTK::MassProperties(body.mass, SimTK::Vec3(0), unit * body.mass));
+}
+
+/// Order in which bodies are created: parents before children; for every body except the root
+/// the index of the joint that mobilises it.
+std::vector<int> joint_of_body(const RobotInstance& robot) {
+  const int n = static_cast<int>(robot.bodies.size());
+  std::vector<int> joint_of(static_cast<size_t>(n), -1);
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
+    const JointInstance& joint = robot.joints[j];
+    const std::string where = "joint " + std::to_string(j) + " '" + joint.name + "'";
+    if (joint.parent < 0 || joint.parent >= n || joint.child < 0 || joint.child >= n) {
+      throw std::invalid_argument(where + ": parent or child is not a body of the robot");
+    }
+    if (joint.child == 0) throw std::invalid_argument(where + ": the root body cannot be a child");
+    if (joint.parent == joint.child)
+      throw std::invalid_argument(where + ": joins a body to itself");
+    if (joint_of[static_cast<size_t>(joint.child)] != -1) {
+      throw std::invalid_argument(where + ": its child already has a parent joint");
+    }
+    joint_of[static_cast<size_t>(joint.child)] = static_cast<int>(j);
+    const Vec3& a = joint.axis;
+    const double length = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (!(length > 1e-9) || !std::isfinite(length)) {
+      throw std::invalid_argument(where + ": axis has no direction");
+    }
+    if (!(joint.lower <= joint.upper)) {
+      throw std::invalid_argument(where + ": lower limit above upper limit");
+    }
+  }
+  return joint_of;
+}
+
+/// Sphere centres in the body frame: each corner pulled inside by the radius, so the spheres
+/// touch the box faces. With bottom_corners, the 4 corners lowest in the world at the start.
+std::vector<SimTK::Vec3> sphere_centres(const BodyInstance& body, const SimbodyParameters& p) {
+  const SimTK::Vec3 half = to_simtk(body.size) / 2.0;
+  const double r = p.contact_sphere_radius;
+  const SimTK::Rotation rotation = start_transform(body).R();
+  std::vector<std::pair<double, SimTK::Vec3>> corners;
+  for (int i = 0; i < 8; ++i) {
+    SimTK::Vec3 c;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double sign = ((i >> axis) & 1) != 0 ? 1.0 : -1.0;
+      c[axis] = sign * std::max(half[axis] - r, 0.0);
+    }
+    corners.emplace_back((rotation * c)[2], c);
+  }
+  std::stable_sort(corners.begin(), corners.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first - 1e-12; });
+  const size_t count = p.contact_spheres == ContactSpheres::kAllCorners ? 8 : 4;
+  std::vector<SimTK::Vec3> centres;
+  for (size_t i = 0; i < count; ++i) centres.push_back(corners[i].second);
+  return centres;
+}
+
+void add_contacts(SimbodyModel& model, const SimTK::MobilizedBody& mobod, const BodyInstance& body,
+                  const SimbodyParameters& p) {
+  // The half space is x > 0 of its frame: turn +x to point down, into the ground z < 0.
+  const SimTK::Transform ground_frame(SimTK::Rotation(SimTK::Pi / 2, SimTK::YAxis), SimTK::Vec3(0));
+  for (const SimTK::Vec3& centre : sphere_centres(body, p)) {
+    model.contact_model->add_sphere(mobod, centre);
+    ++model.contact_spheres;
+    if (p.contact_model != ContactModel::kSmoothSphereHalfSpace) continue;
+    SimTK::SmoothSphereHalfSpaceForce contact(model.forces);
+    contact.setContactSphereBody(mobod);
+    contact.setContactSphereLocationInBody(centre);
+    contact.setContactSphereRadius(p.contact_sphere_radius);
+    contact.setContactHalfSpaceBody(model.matter.Ground());
+    contact.setContactHalfSpaceFrame(ground_frame);
+    contact.setParameters(p.stiffness, p.dissipation, p.friction, p.friction, p.viscous_friction,
+                          p.transition_velocity, p.constant_contact_force, p.hertz_smoothing,
+                          p.hunt_crossley_smoothing);
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
+                                          const PhysicsSettings& settings,
+                                          const SimbodyParameters& params) {
+  if (robot.bodies.empty()) throw std::invalid_argument("robot has no bodies");
+  for (size_t b = 0; b < robot.bodies.size(); ++b) check_body(robot.bodies[b], b);
+  const std::vector<int> joint_of = joint_of_body(robot);
+
+  auto model = std::make_unique<SimbodyModel>();
+  model->system.setUseUniformBackground(true);
+  SimTK::Force::Gravity(model->forces, model->matter, SimTK::Vec3(0, 0, settings.gravity));
+  model->servos = new ServoForce(params.servo_velocity_gain);
+  SimTK::Force::Custom(model->forces, model->servos);
+  model->servo_velocity_gain = params.servo_velocity_gain;
+  model->limit_stiffness = params.limit_stiffness;
+  model->limit_dissipation = params.limit_dissipation;
+  ContactMaterial material;
+  material.radius = params.contact_sphere_radius;
+  material.stiffness = params.stiffness;
+  material.dissipation = params.dissipation;
+  material.friction = params.friction;
+  material.viscous_friction = params.viscous_friction;
+  material.transition_velocity = params.transition_velocity;
+  model->contact_model = new ContactForce(material);
+  if (params.contact_model == ContactModel::kSmoothSphereHalfSpace) {
+    model->contact_owner.reset(model->contact_model);
+  } else {
+    SimTK::Force::Custom(model->forces, model->contact_model);
+  }
+
+  const size_t n = robot.bodies.size();
+  model->bodies.resize(n);
+  model->joints.resize(robot.joints.size());
+  std::vector<bool> built(n, false);
+  // The root floats freely; its coordinates are set from the start pose in start_state().
+  model->bodies[0] = SimTK::MobilizedBody::Free(model->matter.Ground(), SimTK::Transform(),
+                                                rigid_body(robot.bodies[0]), SimTK::Transform());
+  built[0] = true;
+  // Create children after their parents, sweeping until no body can be added.
+  size_t remaining = n - 1;
+  while (remaining > 0) {
+    bool progress = false;
+    for (size_t b = 1; b < n; ++b) {
+      const int j = joint_of[b];
+      if (built[b]) continue;
+      if (j < 0) {
+        throw std::invalid_argument("body " + std::to_string(b) + " '" + robot.bodies[b].name +
+                                    "' is not the child of any joint");
+      }
+      const JointInstance& joint = robot.joints[static_cast<size_t>(j)];
+      if (!built[static_cast<size_t>(joint.parent)]) continue;
+      const SimTK::Transform x_gp =
+          start_transform(robot.bodies[static_cast<size_t>(joint.parent)]);
+      const SimTK::Transform x_gc = start_transform(robot.bodies[b]);
+      const SimTK::UnitVec3 axis(to_simtk(joint.axis));
+      // Pin turns about its frame's z, Slider moves along its frame's x.
+      const bool slider = joint.type == JointType::kPrismatic;
+      const SimTK::Transform x_gj(
+          slider ? SimTK::Rotation(axis, SimTK::XAxis) : SimTK::Rotation(axis, SimTK::ZAxis),
+          to_simtk(joint.anchor));
+      const SimTK::Transform x_pf = ~x_gp * x_gj;
+      const SimTK::Transform x_bm = ~x_gc * x_gj;
+      SimTK::MobilizedBody& parent = model->bodies[static_cast<size_t>(joint.parent)];
+      const SimTK::Body::Rigid body = rigid_body(robot.bodies[b]);
+      ModelJoint& mj = model->joints[static_cast<size_t>(j)];
+      if (joint.locked) {
+        mj.kind = MobilizerKind::kWeld;
+        model->bodies[b] = SimTK::MobilizedBody::Weld(parent, x_pf, body, x_bm);
+      } else if (slider) {
+        mj.kind = MobilizerKind::kSlider;
+        model->bodies[b] = SimTK::MobilizedBody::Slider(parent, x_pf, body, x_bm);
+      } else {
+        mj.kind = MobilizerKind::kPin;
+        model->bodies[b] = SimTK::MobilizedBody::Pin(parent, x_pf, body, x_bm);
+      }
+      mj.child = model->bodies[b];
+      mj.lower = joint.lower;
+      mj.upper = joint.upper;
+      if (!joint.locked) {
+        SimTK::Force::MobilityLinearStop(model->forces, mj.child, SimTK::MobilizerQIndex(0),
+                                         params.limit_stiffness, params.limit_dissipation,
+                                         joint.lower, joint.upper);
+        if (joint.servo.gain > 0.0 && joint.servo.max_effort > 0.0) {
+          mj.servo = model->servos->add_channel(mj.child, joint.servo.max_effort);
+        }
+      }
+      built[b] = true;
+      --remaining;
+      progress = true;
+    }
+    if (!progress) throw std::invalid_argument("the joints do not form a tree rooted at body 0");
+  }
+  for (size_t b = 0; b < n; ++b) {
+    if (robot.bodies[b].collides_with_ground) {
+      add_contacts(*model, model->bodies[b], robot.bodies[b], params);
+    }
+  }
+  model->system.realizeTopology();
+  return model;
+}
+
+void set_start_state(const SimbodyModel& model, const RobotInstance& robot, SimTK::State& state) {
+  const BodyInstance& root = robot.bodies[0];
+  model.bodies[0].setQToFitTransform(state, start_transform(root));
+  model.bodies[0].setUToFitLinearVelocity(state, to_simtk(root.initial_velocity));
+  model.system.realize(state, SimTK::Stage::Velocity);
+}
+
+}  // namespace morphodev::simbody

@@ -1,0 +1,4 @@
+# Unit tests of physics.simbody (the contract tests are in tests/physics_conformance/).
+add_executable(morphodev_simbody_driver simbody_driver.cpp)
+target_link_libraries(morphodev_simbody_driver PRIVATE morphodev_physics_simbody_impl)
+target_compile_options(morphodev_simbody_driver PRIVATE ${MORPHODEV_WARNINGS})
