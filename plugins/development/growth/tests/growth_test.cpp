@@ -125,3 +125,13 @@ TEST_CASE("development.growth rejects a negative or fractional number of generat
     }
   }
 }
+
+TEST_CASE("development.growth refuses bad parameters that skipped validation") {
+  // create() without resolve_parameters(): the plugin itself still checks what it reads.
+  CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"generations", -3}}),
+                    Catch::Contains("/generations"));
+  CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"start", "zero"}}),
+                    Catch::Contains("/start"));
+  CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"parameter", ""}}),
+                    Catch::Contains("/parameter"));
+}

@@ -89,3 +89,12 @@ TEST_CASE("development.none rejects a pinned value that is not a number") {
     CHECK(mentions(e, "/development/params/values", ""));
   }
 }
+
+TEST_CASE("development.none refuses bad values that skipped validation") {
+  // create() without resolve_parameters(): the plugin itself still checks what it reads.
+  CHECK_THROWS_WITH(
+      registry().create<DevelopmentStrategy>(kName, {{"values", {{"leg_extension", "long"}}}}),
+      Catch::Contains("/values/leg_extension"));
+  CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"values", 3}}),
+                    Catch::Contains("/values"));
+}
