@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -201,4 +202,55 @@ TEST_CASE("population: roulette selection and no innovations-forever also run") 
     pop.epoch();
   }
   for (const auto& g : pop.genomes()) REQUIRE_NOTHROW(g.check());
+}
+
+TEST_CASE("population: stagnant species get no offspring after species_dropoff_age") {
+  NeatParameters p = small();
+  p.species_dropoff_age = 0;  // any generation without improvement is too many
+  p.compat_threshold = 0.5;   // several species
+  p.dynamic_compatibility = false;
+  Population pop(p, 3, 1, 6);
+  for (int g = 0; g < 6; ++g) {
+    for (std::size_t i = 0; i < pop.genomes().size(); ++i) pop.set_fitness(i, 1.0);
+    // Constant fitness: every species evaluated before stagnates; genome 0 holds the best.
+    std::vector<int> doomed;
+    for (const auto& s : pop.species()) {
+      const bool has_best = std::find(s.members.begin(), s.members.end(), 0u) != s.members.end();
+      if (s.age >= 1 && !has_best) doomed.push_back(s.id);
+    }
+    pop.epoch();
+    for (const auto& s : pop.species()) {
+      REQUIRE(std::find(doomed.begin(), doomed.end(), s.id) == doomed.end());
+    }
+  }
+}
+
+TEST_CASE("population: kill-worst removes the worst old species") {
+  NeatParameters p = small();
+  p.kill_worst_species_each = 1;
+  p.kill_worst_age = 0;
+  p.compat_threshold = 0.5;
+  p.dynamic_compatibility = false;
+  Population pop(p, 3, 1, 6);
+  int killed = 0;
+  for (int g = 0; g < 6; ++g) {
+    evaluate(pop);
+    int worst = -1;
+    double worst_fitness = 0.0, best_fitness = -1.0;
+    for (const auto& s : pop.species()) {
+      double champion = -1.0;
+      for (std::size_t m : s.members) champion = std::max(champion, pop.fitness(m));
+      best_fitness = std::max(best_fitness, champion);
+      if (worst < 0 || champion < worst_fitness) {
+        worst = s.id;
+        worst_fitness = champion;
+      }
+    }
+    const bool applies = g > 0 && pop.species_count() > 1 && worst_fitness < best_fitness;
+    pop.epoch();
+    if (!applies) continue;
+    ++killed;
+    for (const auto& s : pop.species()) REQUIRE(s.id != worst);
+  }
+  REQUIRE(killed > 0);
 }
