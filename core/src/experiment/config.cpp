@@ -170,6 +170,10 @@ ExperimentConfig parse_experiment_into(const json& document, const fs::path& fil
   }
   std::vector<Problem> found;
   const json merged = expand_extends(document, file, 0, &found);
+  if (!found.empty()) {  // without its base the experiment cannot be checked further
+    problems->insert(problems->end(), found.begin(), found.end());
+    return config;
+  }
   const json& schema = builtin_schema("experiment.schema.json");
   std::vector<Problem> schema_problems = validate_json(merged, schema, name);
   const std::set<std::string> broken = broken_keys(schema_problems, name);

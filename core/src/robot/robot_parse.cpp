@@ -207,9 +207,14 @@ int check_tree(const std::vector<BodyInstance>& bodies, const std::vector<RobotJ
     frontier = next;
   }
   bool connected = true;
+  bool resolved = true;  // unknown body names are reported already; they explain the rest
+  for (const RobotJointSpec& spec : joints) {
+    resolved = resolved && spec.joint.parent >= 0 && spec.joint.child >= 0;
+  }
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     if (reached[b] || parent_joint[b] < 0) continue;
     connected = false;
+    if (!resolved) continue;
     report(append_pointer("/joints", static_cast<std::size_t>(parent_joint[b])),
            "joint \"" + joints[parent_joint[b]].joint.name + "\" is part of a cycle: its child \"" +
                bodies[b].name + "\" is not connected to the root body \"" + bodies[roots[0]].name +
