@@ -12,16 +12,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Records the targets' effect: the largest |joint position| of the controlled joints.
-class JointRange final : public EvaluationObserver {
+/// Counts observations and records the largest |target| the controller set.
+class TargetRecorder final : public EvaluationObserver {
  public:
-  void on_observation(const RobotInstance& robot, const Observation& observation) override {
-    ++observations;
-    for (const TargetRange& range : robot.controlled) {
-      largest = std::max(largest, std::abs(observation.joint_positions.at(range.joint)));
-    }
+  void on_observation(const RobotInstance&, const Observation&) override { ++observations; }
+  void on_targets(const std::vector<double>& targets) override {
+    ++control_steps;
+    for (double target : targets) largest = std::max(largest, std::abs(target));
   }
   int observations = 0;
+  int control_steps = 0;
   double largest = 0.0;
 };
 
@@ -50,15 +50,16 @@ TEST_CASE("an evaluation observes every control step and follows the development
   CHECK(evaluator.morphology_at(1).at("leg_extension") == Approx(0.0375));
   CHECK(evaluator.morphology_at(3).at("leg_extension") == Approx(0.075));
   neat::Population population(config.neat, 2, 8, 3);
-  JointRange observer;
+  TargetRecorder observer;
   const EvaluationResult result =
       evaluator.evaluate(population.genomes().front(), evaluator.robot_at(0), &observer);
   CHECK(result.sane);
   CHECK(observer.observations == 1 + 5);  // start + 0.5 s / 0.1 s
+  CHECK(observer.control_steps == 5);
   CHECK(result.physics_steps == 100);
 }
 
-TEST_CASE("with motion_range_scale s no controlled joint goes beyond s times its range") {
+TEST_CASE("with motion_range_scale s no joint target exceeds s times 90 degrees") {
   ExperimentConfig config = test_experiment("tiny.json");
   const Evaluator evaluator(config, build_plugins());
   neat::Population population(config.neat, 2, 8, 9);
@@ -67,9 +68,12 @@ TEST_CASE("with motion_range_scale s no controlled joint goes beyond s times its
     CHECK(range.upper <= 0.5 * 1.5707963267948966 + 1e-12);
     CHECK(range.lower >= -0.5 * 1.5707963267948966 - 1e-12);
   }
+  double largest = 0.0;
   for (const neat::Genome& genome : population.genomes()) {
-    JointRange observer;
+    TargetRecorder observer;
     evaluator.evaluate(genome, robot, &observer);
-    CHECK(observer.largest <= 0.5 * 1.5707963267948966 + 0.05);
+    largest = std::max(largest, observer.largest);
   }
+  CHECK(largest <= 0.5 * 1.5707963267948966 + 1e-12);
+  CHECK(largest > 0.1);  // the networks do use the range
 }

@@ -80,6 +80,7 @@ EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
       targets[j] = range.lower + out[j] * (range.upper - range.lower);
     }
     simulation->set_targets(targets);
+    if (observer != nullptr) observer->on_targets(targets);
     for (int s = 0; s < physics_steps_per_control_; ++s) simulation->step();
     result.physics_steps += physics_steps_per_control_;
     const Observation& observation = simulation->observe();

@@ -33,6 +33,8 @@ class EvaluationObserver {
   virtual ~EvaluationObserver() = default;
   /// Called with the start state (control step -1) and after every control step.
   virtual void on_observation(const RobotInstance& robot, const Observation& observation) = 0;
+  /// Called with the joint targets set at every control step, in controlled-joint order.
+  virtual void on_targets(const std::vector<double>& targets) { (void)targets; }
 };
 
 /// Evaluates genomes under one experiment's physics, development, fitness and controller.

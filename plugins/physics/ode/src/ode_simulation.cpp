@@ -84,6 +84,9 @@ OdeSimulation::OdeSimulation(const RobotInstance& robot, const PhysicsSettings& 
   groups_ = group_bodies(robot_, parameters_.merge_locked_joints);
 
   world_ = dWorldCreate();
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
   dWorldSetGravity(world_, 0.0, 0.0, settings_.gravity);
   dWorldSetERP(world_, parameters_.erp);
   dWorldSetCFM(world_, parameters_.cfm);
@@ -113,7 +116,11 @@ OdeSimulation::~OdeSimulation() {
   if (contact_group_ != nullptr) dJointGroupDestroy(contact_group_);
   if (robot_space_ != nullptr) dSpaceDestroy(robot_space_);  // and its geoms
   if (ground_ != nullptr) dGeomDestroy(ground_);
-  if (world_ != nullptr) dWorldDestroy(world_);  // and its bodies and joints
+  if (world_ != nullptr) {
+    dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
+    dWorldDestroy(world_);  // and its bodies and joints
+  }
+  if (threading_ != nullptr) dThreadingFreeImplementation(threading_);
 }
 
 void OdeSimulation::build_bodies() {

@@ -73,6 +73,9 @@ class OdeSimulation final : public Simulation {
   BodyGroups groups_;
 
   dWorldID world_ = nullptr;
+  /// Each world steps with its own threading implementation: ODE's default one is shared by
+  /// every world of the process and breaks when worlds step on several threads at once.
+  dThreadingImplementationID threading_ = nullptr;
   dSpaceID robot_space_ = nullptr;
   dGeomID ground_ = nullptr;
   dJointGroupID contact_group_ = nullptr;
