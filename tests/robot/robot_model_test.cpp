@@ -30,7 +30,8 @@ TEST_CASE("the quadruped's morphology parameters have the study's defaults and r
   REQUIRE(specs.size() == 2);
   CHECK(specs[0].name == "leg_extension");
   CHECK(specs[0].default_value == Approx(0.075));
-  CHECK(specs[0].max == Approx(0.075));
+  CHECK(specs[0].min == Approx(0.0));
+  CHECK(specs[0].max == Approx(0.1));
   CHECK(specs[1].name == "motion_range_scale");
   CHECK(specs[1].min == Approx(0.1));
   const morphodev::MorphologyParameters defaults = quadruped().defaults();

@@ -31,7 +31,7 @@ TEST_CASE("the start height rises with the leg extension") {
 }
 
 TEST_CASE("the feet move down by the extension and start 5 mm above the ground") {
-  for (const double e : {0.0, 0.0375, 0.075}) {
+  for (const double e : {0.0, 0.0375, 0.075, 0.0925}) {
     const RobotInstance robot = quadruped().resolve({{"leg_extension", e}});
     const double torso = robot.bodies[0].pose.position[2];
     for (const char* limb : {"0", "1", "3", "4"}) {
@@ -53,14 +53,14 @@ TEST_CASE("the feet move down by the extension and start 5 mm above the ground")
 }
 
 TEST_CASE("the locked prismatic joints' limits are relative to the extension") {
-  for (const double e : {0.0, 0.0375, 0.075}) {
+  for (const double e : {0.0, 0.0375, 0.075, 0.0925}) {
     const RobotInstance robot = quadruped().resolve({{"leg_extension", e}});
     for (const char* name : {"ext0", "ext1", "ext3", "ext4"}) {
       const morphodev::JointInstance& joint = robot.joints[joint_index(robot, name)];
       CHECK(joint.locked);
       CHECK(joint.type == morphodev::JointType::kPrismatic);
       CHECK(joint.lower == Approx(-e).margin(1e-12));
-      CHECK(joint.upper == Approx(0.075 - e).margin(1e-12));
+      CHECK(joint.upper == Approx(0.1 - e).margin(1e-12));
       // The anchor sits on the leg segment (parent side), raised by the start height only.
       CHECK(joint.anchor[2] == Approx(0.105 + e - 0.05));
     }
@@ -106,7 +106,8 @@ TEST_CASE("an unknown morphology parameter is an input error") {
 }
 
 TEST_CASE("a morphology value outside its range is an input error") {
-  CHECK_THROWS_AS(quadruped().resolve({{"leg_extension", 0.08}}), InputError);
+  CHECK_THROWS_AS(quadruped().resolve({{"leg_extension", 0.11}}), InputError);
+  CHECK_THROWS_AS(quadruped().resolve({{"leg_extension", -0.01}}), InputError);
   CHECK_THROWS_AS(quadruped().resolve({{"motion_range_scale", 0.05}}), InputError);
   CHECK_THROWS_AS(quadruped().resolve({{"leg_extension", std::nan("")}}), InputError);
 }
