@@ -67,6 +67,19 @@ TEST_CASE("malformed JSON reports line and column") {
       std::string::npos);
 }
 
+TEST_CASE("a key given twice in one object is reported with its pointer") {
+  try {
+    morphodev::parse_json_text(R"({"a": [1, {"b": 1, "b": 2}], "c": {"d": 0}, "c": 1})", "f.json");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    REQUIRE(e.problems().size() == 2);
+    CHECK(e.problems()[0].pointer == "/a/1/b");
+    CHECK(e.problems()[1].pointer == "/c");
+    CHECK(e.problems()[1].message.find("duplicate key \"c\"") != std::string::npos);
+  }
+  CHECK(morphodev::parse_json_text(R"({"a": {"x": 1}, "b": {"x": 2}})", "f").size() == 2);
+}
+
 TEST_CASE("an empty JSON file is an input error") {
   const fs::path folder = scratch_folder("empty");
   write_text(folder / "empty.json", "  \n");

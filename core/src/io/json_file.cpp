@@ -3,10 +3,13 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include "morphodev/errors.hpp"
+#include "morphodev/io/json_schema.hpp"
 
 namespace morphodev {
 namespace {
@@ -41,6 +44,67 @@ std::string plain_parse_message(const std::string& what) {
   return message;
 }
 
+/// Finds keys given twice in one object while parsing (JSON parsers keep the last one silently).
+class DuplicateKeyFinder {
+ public:
+  explicit DuplicateKeyFinder(std::string file) : file_(std::move(file)) {}
+
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        frames_.push_back(Frame{event == Event::object_start, {}, "", 0});
+        break;
+      case Event::key: {
+        Frame& top = frames_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second) {
+          problems_.push_back(
+              {file_, pointer(),
+               "duplicate key \"" + top.key + "\" (a JSON reader would keep only the last value)"});
+        }
+        break;
+      }
+      case Event::object_end:
+      case Event::array_end:
+        frames_.pop_back();
+        advance();
+        break;
+      case Event::value:
+        advance();
+        break;
+    }
+    return true;
+  }
+
+  const std::vector<Problem>& problems() const { return problems_; }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index;
+  };
+
+  void advance() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+
+  std::string pointer() const {
+    std::string text;
+    for (const Frame& frame : frames_) {
+      text = frame.object ? append_pointer(text, frame.key) : append_pointer(text, frame.index);
+    }
+    return text;
+  }
+
+  std::string file_;
+  std::vector<Frame> frames_;
+  std::vector<Problem> problems_;
+};
+
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
@@ -48,7 +112,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
     throw InputError(file, "", "not valid JSON at line 1, column 1: the file is empty");
   }
   try {
-    return nlohmann::json::parse(text);
+    DuplicateKeyFinder finder(file);
+    nlohmann::json value = nlohmann::json::parse(text, std::ref(finder));
+    if (!finder.problems().empty()) throw InputError(finder.problems());
+    return value;
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann reports the byte after the offending one; step back so the column points at it.
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
