@@ -89,11 +89,11 @@ void row(const std::string& name, const std::string& ours, const std::string& pa
 int run_task(const BenchNeatOptions& o) {
   const bool is_xor = o.task == "xor";
   const bool velocities = o.task == "pole";
-  const int runs = o.runs > 0 ? o.runs : (o.task == "pole-nv" ? 20 : 100);
+  const int runs = o.runs > 0 ? o.runs : (o.task == "pole-nv" ? 10 : 100);
   const int max_generations = o.max_generations > 0 ? o.max_generations
                                                     : (is_xor       ? 100
                                                        : velocities ? 200
-                                                                    : 1000);
+                                                                    : 150);
   const neat::NeatParameters p = is_xor       ? nb::xor_parameters()
                                  : velocities ? nb::pole_parameters()
                                               : nb::pole_nv_parameters();
@@ -193,11 +193,11 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
   cmd->add_option("task", options->task, "xor, pole (with velocities), pole-nv, or epoch")
       ->required()
       ->check(CLI::IsMember({"xor", "pole", "pole-nv", "epoch"}));
-  cmd->add_option("--runs", options->runs, "independent runs (default 100; pole-nv 20)")
+  cmd->add_option("--runs", options->runs, "independent runs (default 100; pole-nv 10)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "seed of the first run; run k uses splitmix64(seed+k)");
   cmd->add_option("--max-generations", options->max_generations,
-                  "generation limit per run (default xor 100, pole 200, pole-nv 1000; epoch: "
+                  "generation limit per run (default xor 100, pole 200, pole-nv 150; epoch: "
                   "generations timed, default 100)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", options->threads, "worker threads (default: all cores)")

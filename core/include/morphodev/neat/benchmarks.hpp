@@ -34,12 +34,14 @@ struct RunResult {
 };
 
 /// The 2002 paper's XOR setting in this core's terms: population 150, steepened sigmoid
-/// (slope 4.9), c1 = c2 = 1, c3 = 0.4, threshold 3, stagnation 15, add-node 0.03,
-/// add-link 0.05, weights 0.8.
+/// (slope 4.9), c1 = c2 = 1, c3 = 0.4, threshold 3, stagnation 15, add-node 0.03, weights 0.8;
+/// tuned: add-link 0.3, weight steps +-4, every offspring mutated, survival 0.4.
 NeatParameters xor_parameters();
-/// Double pole balancing with velocities (Markovian): population 150.
+/// Double pole balancing with velocities (Markovian): the paper's setting as above, population
+/// 150, add-link 0.05, untuned.
 NeatParameters pole_parameters();
-/// Double pole balancing without velocities (damped fitness): population 150, recurrence.
+/// Double pole balancing without velocities (damped fitness): population 1,000, c3 = 3,
+/// threshold 4, recurrent links allowed.
 NeatParameters pole_nv_parameters();
 
 /// XOR fitness of a genome: (4 - sum |output - target|)^2 over the four patterns, network
