@@ -91,11 +91,13 @@ def write_suite(root, conditions=None, robustness=True):
 
 
 def write_robustness(path, conditions, runs=10):
-    """robustness.csv with normalised fitness falling with the size of the perturbation."""
+    """robustness.csv as `morphodev robustness` writes it: an unperturbed re-test ("none") and
+    normalised fitness falling with the size of the perturbation."""
     rng = np.random.default_rng(7)
     rows = []
     for c in conditions:
         for run in range(1, runs + 1):
+            rows.append([c, run, "none", 0, "1.5", "1"])
             for pert in ("leg_length", "motion_range"):
                 for amount in (-0.10, -0.05, 0.05, 0.10):
                     norm = 1.0 - 1.5 * abs(amount) + rng.normal(0, 0.05)

@@ -8,6 +8,7 @@ from helpers import TempDirCase, assert_image, run_tool
 
 
 def edges(dot_text):
+    """The edge lines of a dot file, without invisible ones."""
     return [line for line in dot_text.splitlines() if "->" in line and "invis" not in line]
 
 
@@ -31,8 +32,8 @@ class Network(TempDirCase):
     def test_outputs_take_the_study_names_without_a_robot_file(self):
         for name in ("arm0", "leg0", "arm1", "leg1", "arm3", "leg3", "arm4", "leg4"):
             self.assertIn(f"<B>{name}</B>", self.dot)
-        self.assertIn('label="sine"', self.dot)
-        self.assertIn('label="bias"', self.dot)
+        self.assertIn('rounded" BORDER="1" CELLPADDING="5">sine<', self.dot)
+        self.assertIn('rounded" BORDER="1" CELLPADDING="5">bias<', self.dot)
 
     def test_one_edge_per_enabled_link(self):
         enabled = [l for l in self.genome["links"] if l["enabled"]]
@@ -43,8 +44,14 @@ class Network(TempDirCase):
         dashed = [e for e in edges(self.dot) if "style=dashed" in e]
         self.assertEqual(len(dashed), len(recurrent))
         for link in recurrent:
-            self.assertTrue(any(re.search(rf"n{link['from']} -> n{link['to']} \[", e)
-                                for e in dashed))
+            pattern = rf"(\w+:)?n{link['from']}(:\w)? -> (\w+:)?n{link['to']}(:\w)? \["
+            self.assertTrue(any(re.search(pattern, e) for e in dashed), pattern)
+
+    def test_outputs_keep_the_controller_order(self):
+        outputs = [n["id"] for n in self.genome["neurons"] if n["type"] == "output"]
+        table = self.dot[self.dot.index("outputs [shape=plaintext"):]
+        positions = [table.index(f'PORT="n{i}"') for i in outputs]
+        self.assertEqual(positions, sorted(positions))
 
     def test_negative_weights_have_their_own_colour(self):
         from morphodev_analysis import genome_graph

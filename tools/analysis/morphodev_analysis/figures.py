@@ -7,6 +7,9 @@ from matplotlib.patches import Patch
 
 from . import stats, style
 
+#: Perturbation names of the unperturbed re-test (normalised fitness 1 by definition): not drawn.
+REFERENCE_PERTURBATIONS = ("none", "")
+
 _PERTURBATION_LABELS = {
     "leg_length": "Leg length change (% of final length)",
     "motion_range": "Motion range change (% of full range)",
@@ -146,7 +149,13 @@ def final_boxplot(experiments, table, colours, baseline, out_dir, stem, title):
 
 
 def robustness(rob, colours, out_dir, stem="robustness"):
-    """Normalised fitness of perturbed champions, one panel per perturbation (paper Fig. 4)."""
+    """Normalised fitness of perturbed champions, one panel per perturbation (paper Fig. 4).
+
+    Unperturbed re-tests (perturbation "none") are left out: the dashed line at 1 stands for them.
+    """
+    unperturbed = rob["perturbation"].str.lower().isin(REFERENCE_PERTURBATIONS)
+    if not unperturbed.all():
+        rob = rob[~unperturbed]
     perturbations = sorted(rob["perturbation"].unique(),
                            key=lambda p: (p not in _PERTURBATION_LABELS, p))
     conditions = sorted(rob["condition"].unique(), key=style.sort_key)
@@ -179,14 +188,14 @@ def robustness(rob, colours, out_dir, stem="robustness"):
                 patch.set_linewidth(0.8)
         ax.axhline(1.0, color="#777777", linestyle="--", linewidth=0.8)
         ax.set_xticks(range(len(amounts)))
-        ax.set_xticklabels([f"{a * 100:+.0f} %" for a in amounts])
+        ax.set_xticklabels([f"{a * 100:+.0f} %" if a else "0 %" for a in amounts])
         ax.set_xlabel(_PERTURBATION_LABELS.get(pert, pert))
         ax.grid(axis="x", visible=False)
-    axes[0][0].set_ylabel("Fitness / training fitness")
+    axes[0][0].set_ylabel("Normalised fitness\n(perturbed / unperturbed)")
     handles = [Patch(facecolor=colours[c], alpha=0.6, edgecolor="black", label=style.label(c))
                for c in conditions]
     handles.append(Line2D([], [], color="#777777", linestyle="--", linewidth=0.8,
-                          label="training fitness"))
+                          label="unperturbed"))
     fig.legend(handles=handles, loc="upper center", ncol=len(handles), frameon=False,
                bbox_to_anchor=(0.5, 1.04))
     fig.tight_layout()

@@ -115,33 +115,43 @@ def to_dot(genome, outputs=None, show_disabled=False, title=None):
     links = [l for l in genome["links"] if show_disabled or l.get("enabled", True)]
     max_w = max([abs(float(l.get("weight", 0.0))) for l in links] + [1e-9])
 
-    def node_id(i):
+    # Inputs and outputs are one table node each, one port per neuron, so that their order on
+    # the page is the genome's (the controller's output order), whatever the crossings.
+    port_of = {n["id"]: "inputs" for n in inputs + biases}
+    port_of.update({n["id"]: "outputs" for n in outs})
+
+    def end(i, head):
+        if i in port_of:
+            side = ":w" if head and port_of[i] == "outputs" else (
+                ":e" if not head and port_of[i] == "inputs" else "")
+            return f"{port_of[i]}:n{i}{side}"
         return f"n{i}"
 
     def bias_text(n):
         b = n.get("bias")
         return f"<BR/><FONT POINT-SIZE=\"8\">b = {float(b):.2f}</FONT>" if b is not None else ""
 
+    def table(rows, colour):
+        cells = "".join(f'<TR><TD PORT="n{n["id"]}" BGCOLOR="{colour}" STYLE="rounded" '
+                        f'BORDER="1" CELLPADDING="5">{text}</TD></TR>' for n, text in rows)
+        return f'<<TABLE BORDER="0" CELLBORDER="1" CELLSPACING="6">{cells}</TABLE>>'
+
     lines = ["digraph genome {", "  rankdir=LR; splines=true; nodesep=0.25; ranksep=1.1;",
              '  node [fontname="Helvetica", fontsize=11];',
              '  edge [arrowsize=0.6];']
     if title:
         lines.append(f'  labelloc="t"; label="{title}"; fontname="Helvetica"; fontsize=12;')
-    lines.append("  { rank=source;")
-    for n in inputs + biases:
-        lines.append(f'    {node_id(n["id"])} [label="{names[n["id"]]}", shape=box, '
-                     f'style="rounded,filled", fillcolor="#e8e8e8"];')
-    lines.append("  }")
+    if inputs or biases:
+        rows = [(n, names[n["id"]]) for n in inputs + biases]
+        lines.append(f"  {{ rank=source; inputs [shape=plaintext, "
+                     f"label={table(rows, '#e8e8e8')}]; }}")
     for n in hidden:
-        lines.append(f'  {node_id(n["id"])} [label=<{names[n["id"]]}{bias_text(n)}>, '
+        lines.append(f'  n{n["id"]} [label=<{names[n["id"]]}{bias_text(n)}>, '
                      f'shape=circle, style=filled, fillcolor="#fff3c4", fixedsize=false];')
-    lines.append("  { rank=sink;")
-    for n in outs:
-        lines.append(f'    {node_id(n["id"])} [label=<<B>{names[n["id"]]}</B>{bias_text(n)}>, '
-                     f'shape=box, style="rounded,filled", fillcolor="#d9ead3"];')
-    for a, b in zip(outs, outs[1:]):  # keep the controller's output order, top to bottom
-        lines.append(f"    {node_id(a['id'])} -> {node_id(b['id'])} [style=invis];")
-    lines.append("  }")
+    if outs:
+        rows = [(n, f"<B>{names[n['id']]}</B>{bias_text(n)}") for n in outs]
+        lines.append(f"  {{ rank=sink; outputs [shape=plaintext, "
+                     f"label={table(rows, '#d9ead3')}]; }}")
     for l in links:
         src, dst = _pick(l, "from", "source", "in"), _pick(l, "to", "target", "out")
         w = float(l.get("weight", 0.0))
@@ -155,7 +165,7 @@ def to_dot(genome, outputs=None, show_disabled=False, title=None):
             attrs += ["style=dashed", "constraint=false"]
         if not enabled:
             attrs = ["penwidth=0.5", 'color="#aaaaaa"', "style=dotted", "constraint=false"]
-        lines.append(f"  {node_id(src)} -> {node_id(dst)} [{', '.join(attrs)}];")
+        lines.append(f"  {end(src, False)} -> {end(dst, True)} [{', '.join(attrs)}];")
     legend = ('<<TABLE BORDER="0" CELLBORDER="0" CELLSPACING="2">'
               f'<TR><TD ALIGN="LEFT"><FONT COLOR="{POSITIVE}">━━</FONT> positive weight</TD>'
               f'<TD ALIGN="LEFT"><FONT COLOR="{NEGATIVE}">━━</FONT> negative weight</TD></TR>'

@@ -66,7 +66,7 @@ def family_of(name):
 def colours(names):
     """One colour per condition, fixed by its name so that every figure agrees.
 
-    NoDev is dark grey; Growth-N are blues and MR-N oranges, darker for larger N (20..120);
+    NoDev is dark grey; Growth-N are blues and MR-N oranges, darker for larger N (up to 120);
     other conditions take distinct colours in sorted order.
     """
     result = {}
@@ -77,7 +77,7 @@ def colours(names):
             result[name] = "#333333"
         elif family in _FAMILY_MAPS:
             n = 60 if number is None else number
-            shade = 0.45 + 0.5 * min(max((n - 20) / 100.0, 0.0), 1.0)
+            shade = 0.5 + 0.45 * min(max(n / 120.0, 0.0), 1.0)
             result[name] = matplotlib.colormaps[_FAMILY_MAPS[family]](shade)
         else:
             result[name] = _OTHER_COLOURS[others.index(name) % len(_OTHER_COLOURS)]

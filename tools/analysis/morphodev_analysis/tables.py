@@ -16,6 +16,10 @@ def _num(x, digits=3):
     return "—" if x is None or not np.isfinite(x) else f"{x:.{digits}f}"
 
 
+def _amount(a):
+    return f"{a:+.0%}" if a else "0%"
+
+
 def comparison_markdown(table, baseline_label, alpha):
     """The comparison table laid out like REFERENCE.md's, with a caption line."""
     lines = []
@@ -40,7 +44,7 @@ def robustness_markdown(table):
              "| condition | perturbation | amount | n | median | q25 | q75 |",
              "|---|---|---|---|---|---|---|"]
     for _, r in table.iterrows():
-        lines.append(f"| {r['label']} | {r['perturbation']} | {r['amount']:+.0%} | {int(r['n'])} | "
+        lines.append(f"| {r['label']} | {r['perturbation']} | {_amount(r['amount'])} | {int(r['n'])} | "
                      f"{_num(r['median'])} | {_num(r['q25'])} | {_num(r['q75'])} |")
     return "\n".join(lines) + "\n"
 
