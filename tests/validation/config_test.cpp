@@ -51,6 +51,7 @@ TEST_CASE("the resolved experiment reloads to the same experiment") {
   const ExperimentConfig config = morphodev::load_experiment(valid() / "growth.json", plugins());
   const json resolved = config.to_json();
   CHECK(resolved.at("development").at("params").contains("end"));
+  CHECK(resolved.at("description") == "Growth over one generation.");
   const fs::path elsewhere = fs::path(MORPHODEV_BINARY_DIR) / "resolved" / "experiment.json";
   const ExperimentConfig again = morphodev::parse_experiment(resolved, elsewhere, plugins());
   CHECK(again.to_json() == resolved);

@@ -182,6 +182,7 @@ ExperimentConfig parse_experiment_into(const json& document, const fs::path& fil
   auto ok = [&](const char* key) { return broken.count(key) == 0 && filled.contains(key); };
 
   config.name = ok("name") ? filled.at("name").get<std::string>() : file.stem().string();
+  if (ok("description")) config.description = filled.at("description").get<std::string>();
   if (ok("seed")) config.seed = filled.at("seed").get<std::uint64_t>();
   if (ok("runs")) config.runs = filled.at("runs").get<int>();
   if (ok("generations")) config.generations = filled.at("generations").get<int>();
@@ -236,6 +237,7 @@ ExperimentConfig parse_experiment_into(const json& document, const fs::path& fil
 json ExperimentConfig::to_json() const {
   json j;
   j["name"] = name;
+  if (!description.empty()) j["description"] = description;
   j["seed"] = seed;
   j["runs"] = runs;
   j["generations"] = generations;

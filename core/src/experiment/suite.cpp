@@ -65,6 +65,9 @@ void load_variants(const json& document, const fs::path& file, const PluginRegis
     json merged = base;
     merged.merge_patch(patch);
     if (!patch.contains("name")) merged["name"] = variant.at("name");
+    if (!patch.contains("description") && variant.contains("description")) {
+      merged["description"] = variant.at("description");
+    }
     std::vector<Problem> found;
     ExperimentConfig experiment = detail::parse_experiment_into(merged, anchor, plugins, &found);
     detail::attribute_problems(&found, anchor.string(), patch, file.string(),

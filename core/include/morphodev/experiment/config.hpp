@@ -61,6 +61,8 @@ struct EvaluationConfig {
 struct ExperimentConfig {
   /// Experiment name (default: the file's stem).
   std::string name;
+  /// Free text from the file (may be empty).
+  std::string description;
   /// The file it was loaded from, as given.
   std::filesystem::path source_file;
   /// Master seed; run r uses a seed derived from it.
