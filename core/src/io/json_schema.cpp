@@ -7,6 +7,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
@@ -361,6 +362,14 @@ std::string append_pointer(const std::string& pointer, std::size_t index) {
 
 std::vector<Problem> validate_json(const json& document, const json& schema,
                                    const std::string& file, const std::string& base_pointer) {
+  if (!base_pointer.empty() && base_pointer[0] != '/') {
+    throw std::invalid_argument(
+        "validate_json: base_pointer must be empty or start with '/', got \"" + base_pointer +
+        "\"");
+  }
+  if (!schema.is_object() && !schema.is_boolean()) {
+    throw std::invalid_argument("validate_json: a JSON Schema is an object or a boolean");
+  }
   const std::shared_ptr<const CompiledSchema> entry = compiled(schema);
   valijson::Validator validator(valijson::Validator::kStrongTypes);
   valijson::adapters::NlohmannJsonAdapter adapter(document);
