@@ -1,0 +1,261 @@
+/// @file
+/// `morphodev bench physics [--backend NAME] [--threads N] [--evaluations N] [--json]`:
+/// evaluations per second of the study's 3 s quadruped evaluation through the engine (the
+/// core's Evaluator and a physics plugin) with one thread and with all threads, against the bare
+/// ODE loop (morphodev_bench_ode_bare, beside this program) driving the same robot with the same
+/// targets and step count. Prints the ratio engine/bare and the thread scaling.
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "morphodev/errors.hpp"
+#include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/neat/genome.hpp"
+#include "morphodev/neat/innovation_database.hpp"
+#include "morphodev/neat/rng.hpp"
+#include "morphodev/plugin_registry.hpp"
+
+namespace morphodev::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchPhysicsOptions {
+  std::string backend;  // empty: the experiment's
+  std::string experiment = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/nodev.json";
+  int threads = 0;  // 0: all cores
+  int evaluations = 100;
+  std::uint64_t seed = 1;
+  bool json = false;
+  bool bare = true;
+};
+
+/// Records the controller's targets and the last observed x of body 0.
+class Recorder final : public EvaluationObserver {
+ public:
+  void on_observation(const RobotInstance&, const Observation& observation) override {
+    final_x = observation.bodies.at(0).pose.position[0];
+  }
+  void on_targets(const std::vector<double>& targets) override { this->targets.push_back(targets); }
+  std::vector<std::vector<double>> targets;
+  double final_x = 0.0;
+};
+
+struct Throughput {
+  double one_thread = 0.0;   // evaluations per second
+  double all_threads = 0.0;  // evaluations per second
+  double cpu_ms = 0.0;       // CPU milliseconds per evaluation, one thread
+  double final_x = 0.0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Throughput measure_engine(const Evaluator& evaluator, const PhysicsBackend& physics,
+                          const neat::Genome& genome, const RobotInstance& robot, int evaluations,
+                          int threads) {
+  Throughput t;
+  evaluator.evaluate_with(physics, genome, robot);  // warm-up
+  const std::clock_t cpu0 = std::clock();
+  const auto start = std::chrono::steady_clock::now();
+  for (int e = 0; e < evaluations; ++e) evaluator.evaluate_with(physics, genome, robot);
+  t.one_thread = evaluations / seconds_since(start);
+  t.cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / evaluations;
+  tbb::task_arena arena(threads);
+  const auto parallel_start = std::chrono::steady_clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(0, evaluations,
+                      [&](int) { evaluator.evaluate_with(physics, genome, robot); });
+  });
+  t.all_threads = evaluations / seconds_since(parallel_start);
+  return t;
+}
+
+std::string quoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+fs::path bare_program() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  return (error ? fs::path(".") : self.parent_path()) / "morphodev_bench_ode_bare";
+}
+
+/// Runs the bare loop; returns false (with a note on stderr) when it is missing or fails.
+bool measure_bare(const ExperimentConfig& config, const MorphologyParameters& morphology,
+                  nlohmann::json params, const Recorder& recorded, int steps_per_control,
+                  int evaluations, int threads, Throughput& out) {
+  const fs::path program = bare_program();
+  if (!fs::exists(program)) {
+    std::cerr << "morphodev: " << program.string()
+              << " not found (build target morphodev_bench_ode_bare); bare loop skipped\n";
+    return false;
+  }
+  const fs::path targets_file =
+      fs::temp_directory_path() / ("morphodev-bench-targets-" + std::to_string(getpid()) + ".txt");
+  {
+    std::ofstream out_file(targets_file);
+    out_file.precision(17);
+    for (const auto& row : recorded.targets) {
+      for (double v : row) out_file << v << ' ';
+      out_file << '\n';
+    }
+  }
+  params["step"] = config.evaluation.physics_step;
+  const std::string command = quoted(program.string()) + " " + quoted(config.robot_file.string()) +
+                              " " + quoted(nlohmann::json(morphology).dump()) + " " +
+                              quoted(params.dump()) + " " + quoted(targets_file.string()) + " " +
+                              std::to_string(steps_per_control) + " " +
+                              std::to_string(evaluations) + " " + std::to_string(threads);
+  std::string text;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
+    const int status = pclose(pipe);
+    fs::remove(targets_file);
+    if (status != 0) {
+      std::cerr << "morphodev: the bare loop failed (" << program.string() << ")\n";
+      return false;
+    }
+  }
+  const nlohmann::json result = nlohmann::json::parse(text, nullptr, false);
+  if (result.is_discarded() || !result.is_object()) return false;
+  out.one_thread = result.value("one_thread_evaluations_per_second", 0.0);
+  out.all_threads = result.value("all_threads_evaluations_per_second", 0.0);
+  out.cpu_ms = result.value("cpu_ms_per_evaluation", 0.0);
+  out.final_x = result.value("final_x", 0.0);
+  return true;
+}
+
+int bench_physics(const BenchPhysicsOptions& options) {
+  if (options.evaluations < 1) throw InputError("", "--evaluations", "at least 1");
+  if (options.threads < 0) throw InputError("", "--threads", "0 (all cores) or more");
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(threads));
+  const PluginRegistry& plugins = PluginRegistry::instance();
+  ExperimentConfig config = load_experiment(options.experiment, plugins);
+  if (!options.backend.empty() && options.backend != config.physics.plugin) {
+    config.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, options.backend,
+                                                       nlohmann::json::object(), "", "--backend");
+    config.physics.plugin = options.backend;
+  }
+  const Evaluator evaluator(config, plugins);
+  const MorphologyParameters morphology = evaluator.morphology_at(config.generations);
+  const RobotInstance robot = evaluator.robot_for(morphology);
+  neat::InnovationDatabase innovations;
+  neat::Rng rng(options.seed);
+  const neat::Genome genome = neat::Genome::minimal(2, static_cast<int>(robot.controlled.size()),
+                                                    config.neat, innovations, rng);
+  Recorder recorder;
+  const EvaluationResult probe = evaluator.evaluate(genome, robot, &recorder);
+  const int steps_per_control = static_cast<int>(
+      std::lround(config.controller.control_period / config.evaluation.physics_step));
+
+  const Throughput engine =
+      measure_engine(evaluator, evaluator.physics(), genome, robot, options.evaluations, threads);
+  Throughput bare;
+  const bool have_bare =
+      options.bare && probe.sane &&
+      measure_bare(
+          config, morphology,
+          config.physics.plugin == "physics.ode" ? config.physics.params : nlohmann::json::object(),
+          recorder, steps_per_control, options.evaluations, threads, bare);
+  const PluginInfo* info = plugins.find(config.physics.plugin);
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 1) load[0] = -1;
+
+  nlohmann::json report{{"backend", config.physics.plugin},
+                        {"backend_version", info != nullptr ? info->version : ""},
+                        {"experiment", config.name},
+                        {"robot", robot.name},
+                        {"physics_steps_per_evaluation", probe.physics_steps},
+                        {"evaluations", options.evaluations},
+                        {"threads", threads},
+                        {"load_average", load[0]},
+                        {"engine",
+                         {{"one_thread", engine.one_thread},
+                          {"all_threads", engine.all_threads},
+                          {"cpu_ms_per_evaluation", engine.cpu_ms},
+                          {"scaling", engine.all_threads / engine.one_thread}}}};
+  if (have_bare) {
+    report["bare"] = {{"one_thread", bare.one_thread},
+                      {"all_threads", bare.all_threads},
+                      {"cpu_ms_per_evaluation", bare.cpu_ms},
+                      {"scaling", bare.all_threads / bare.one_thread}};
+    report["ratio_engine_over_bare"] = {{"one_thread", engine.one_thread / bare.one_thread},
+                                        {"all_threads", engine.all_threads / bare.all_threads},
+                                        {"cpu", bare.cpu_ms / engine.cpu_ms}};
+    report["same_trajectory"] = bare.final_x == recorder.final_x;
+  }
+  if (options.json) {
+    std::cout << report.dump(2) << '\n';
+    return 0;
+  }
+  std::printf(
+      "bench physics: %s %s, robot %s (experiment %s), %lld physics steps per evaluation,"
+      " %d evaluations per measurement, load average %.1f\n",
+      config.physics.plugin.c_str(), report["backend_version"].get<std::string>().c_str(),
+      robot.name.c_str(), config.name.c_str(), static_cast<long long>(probe.physics_steps),
+      options.evaluations, load[0]);
+  std::printf("%-14s %14s %14s %9s %12s\n", "", "1 thread ev/s", "threads ev/s", "scaling",
+              "cpu ms/eval");
+  std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f\n", "engine", engine.one_thread,
+              engine.all_threads, engine.all_threads / engine.one_thread, engine.cpu_ms);
+  if (have_bare) {
+    std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f\n", "bare ODE loop", bare.one_thread,
+                bare.all_threads, bare.all_threads / bare.one_thread, bare.cpu_ms);
+    std::printf("%-14s %14.3f %14.3f %9s %12.3f\n", "engine/bare",
+                engine.one_thread / bare.one_thread, engine.all_threads / bare.all_threads, "",
+                bare.cpu_ms / engine.cpu_ms);
+    std::printf("bare loop reproduces the engine's trajectory: %s\n",
+                bare.final_x == recorder.final_x ? "yes (bit-identical final position)" : "no");
+  }
+  std::printf("threads: %d\n", threads);
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_physics_command(CLI::App& bench, Action& action) {
+  auto options = std::make_shared<BenchPhysicsOptions>();
+  CLI::App* command = bench.add_subcommand(
+      "physics", "Evaluations per second of the quadruped per physics backend vs a bare ODE loop");
+  command->add_option("--backend", options->backend,
+                      "Physics plugin to measure (default: the experiment's)");
+  command
+      ->add_option("--experiment", options->experiment,
+                   "Experiment whose robot, controller and evaluation are timed")
+      ->capture_default_str();
+  command->add_option("--threads", options->threads, "Threads for the parallel figure (0: all)")
+      ->capture_default_str();
+  command->add_option("--evaluations", options->evaluations, "Evaluations per measurement")
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the fixed random controller genome")
+      ->capture_default_str();
+  command->add_flag("--json", options->json, "Print one JSON object");
+  command->add_flag("!--no-bare", options->bare, "Skip the bare ODE loop");
+  command->callback([options, &action] { action = [options] { return bench_physics(*options); }; });
+}
+
+}  // namespace morphodev::cli
