@@ -14,8 +14,11 @@ def morphodev(*args):
     return subprocess.run([EXE, *map(str, args)], capture_output=True, text=True, timeout=600)
 
 
-@unittest.skipUnless(EXE and os.path.isfile(EXE), "MORPHODEV_EXE not set to the morphodev program")
+@unittest.skipUnless(EXE, "MORPHODEV_EXE not set to the morphodev program")
 class AnalyzeCommand(TempDirCase):
+    def setUp(self):
+        self.assertTrue(os.path.isfile(EXE), f"{EXE} not built")
+
     def test_analyses_a_suite(self):
         suite = synthetic.write_suite(self.tmp / "suite", conditions=["nodev", "growth_60"])
         result = morphodev("analyze", suite, "--out", self.tmp / "out", "--baseline", "nodev",
