@@ -33,7 +33,7 @@ def _split(text):
     return [t.strip() for t in text.split(",") if t.strip()] if text else []
 
 
-def _resolve(requested, names, what, root):
+def _resolve(requested, names):
     """Matches names given by the user (name or pretty label, any case) to condition names."""
     lookup = {}
     for n in names:
@@ -73,7 +73,7 @@ def main(argv=None):
     names = [e.name for e in experiments]
 
     if args.conditions:
-        wanted, missing = _resolve(_split(args.conditions), names, "condition", root)
+        wanted, missing = _resolve(_split(args.conditions), names)
         for m in missing:
             notes.append(f"{m}: condition not found in {root}; left out")
         if not wanted:
@@ -91,7 +91,7 @@ def main(argv=None):
                              f"{', '.join(style.label(n) for n in absent)}")
 
     if args.baseline:
-        found, _ = _resolve([args.baseline], names, "baseline", root)
+        found, _ = _resolve([args.baseline], names)
         if not found:
             raise InputError(root, "--baseline",
                              f"no condition named {args.baseline}; found: {', '.join(names)}")
@@ -116,7 +116,7 @@ def main(argv=None):
     print(md)
 
     if args.curves:
-        curve_names, missing = _resolve(_split(args.curves), names, "curve condition", root)
+        curve_names, missing = _resolve(_split(args.curves), names)
         for m in missing:
             notes.append(f"{m}: --curves condition not found; left out of the curves")
     else:

@@ -1,6 +1,5 @@
 """A NEAT genome (schemas/genome.schema.json) as a Graphviz graph."""
 
-import json
 import shutil
 import subprocess
 from pathlib import Path
@@ -205,5 +204,3 @@ def summary(genome):
     recurrent = [l for l in enabled if l.get("recurrent", False)]
     return counts, len(enabled), len(recurrent)
 
-
-__all__ = ["read_genome", "find_joint_names", "to_dot", "render", "summary", "json"]
