@@ -50,6 +50,12 @@ class BadInput(TempDirCase):
         (suite / "robustness.csv").write_text("condition,run,perturbation,amount,fitness\n")
         self.check([suite], "robustness.csv", "column normalised")
 
+    def test_experiment_without_finished_runs(self):
+        folder = self.tmp / "unfinished"
+        folder.mkdir()
+        (folder / "summary.csv").write_text("run,seed,final_best,best_ever,generation_of_best_ever\n")
+        self.check([folder], "summary.csv", "no finished runs")
+
     def test_usage_error(self):
         self.check(["--no-such-option"])
 

@@ -75,6 +75,18 @@ class PartialSuite(TempDirCase):
         self.assertEqual(list(read_rows(self.tmp / "some" / "results_table.csv")), ["nodev"])
 
 
+class RunsInProgress(TempDirCase):
+    def test_empty_summary_falls_back_to_the_curves(self):
+        folder = synthetic.write_experiment(self.tmp / "exp", "nodev", [0.5, 0.7])
+        (folder / "summary.csv").write_text("run,seed,final_best,best_ever,"
+                                            "generation_of_best_ever\n")
+        result = run_tool("analyze.py", folder)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("summary.csv lists no finished run", result.stderr)
+        rows = read_rows(folder / "analysis" / "results_table.csv")
+        self.assertAlmostEqual(float(rows["nodev"]["median"]), 0.6, places=5)
+
+
 class SuiteWithoutBaseline(TempDirCase):
     def test_no_tests_and_a_note(self):
         synthetic.write_suite(self.tmp / "suite", conditions=["growth_60", "mr_60"],

@@ -122,17 +122,20 @@ def load_experiment(folder):
             df = read_csv(p / "generations.csv", GENERATION_COLUMNS)
             if len(df):
                 generations[run] = df.sort_values("generation").reset_index(drop=True)
-    if (folder / "summary.csv").is_file():
+    summary = None
+    has_summary = (folder / "summary.csv").is_file()
+    if has_summary:
         summary = read_csv(folder / "summary.csv", SUMMARY_COLUMNS)
         summary = summary.dropna(subset=["final_best"])
-    elif generations:
+    if (summary is None or summary.empty) and generations:
         rows = [{"run": r, "final_best": float(df["best"].iloc[-1]),
                  "last_generation": int(df["generation"].iloc[-1])}
                 for r, df in generations.items()]
         summary = pd.DataFrame(rows)
-        notes.append(f"{name}: no summary.csv; final fitness taken from the last line of each "
-                     f"run's generations.csv")
-    else:
+        why = "summary.csv lists no finished run" if has_summary else "no summary.csv"
+        notes.append(f"{name}: {why}; final fitness taken from the last line of each run's "
+                     f"generations.csv (runs may be unfinished)")
+    elif summary is None:
         raise InputError(folder, "/", "no results: expected summary.csv or run-NN/generations.csv")
     expected_runs = config.get("runs")
     if isinstance(expected_runs, int) and len(summary) < expected_runs:
@@ -157,6 +160,8 @@ def load_results(root):
         raise InputError(root, "/", "not a folder: expected an experiment or suite output folder")
     if is_experiment(root):
         exp = load_experiment(root)
+        if exp.summary.empty:
+            raise InputError(root / "summary.csv", "line 2", "no finished runs yet")
         return [exp], list(exp.notes)
     experiments, notes = [], []
     for sub in sorted(p for p in root.iterdir() if p.is_dir()):
