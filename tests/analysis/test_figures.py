@@ -27,6 +27,11 @@ class SuiteFigures(TempDirCase):
             for ext in ("png", "pdf"):
                 assert_image(self, self.out / f"{stem}.{ext}")
 
+    def test_best_runs_networks_are_drawn(self):
+        for name in ("nodev", "growth_60", "mr_20"):  # the default curve conditions
+            assert_image(self, self.out / f"{name}_best_network.png")
+            assert_image(self, self.out / f"{name}_best_network.pdf")
+
     def test_robustness_table_medians_match_the_csv(self):
         groups = {}
         with open(self.tmp / "suite" / "robustness.csv", encoding="utf-8") as f:

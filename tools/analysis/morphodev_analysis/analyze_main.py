@@ -1,10 +1,11 @@
 """`analyze.py DIR`: the study's table and figures from an experiment or suite output folder."""
 
 import argparse
+import subprocess
 import sys
 from pathlib import Path
 
-from . import figures, stats, style, tables
+from . import figures, genome_graph, stats, style, tables
 from .errors import InputError
 from .results import load_results, load_robustness
 
@@ -60,6 +61,26 @@ def default_curves(experiments, table, baseline):
         if f not in families or medians[e.name] > medians[families[f]]:
             families[f] = e.name
     return chosen + sorted(families.values(), key=style.sort_key)
+
+
+def draw_best_networks(experiments, out_dir, notes):
+    """The champion network of each condition's best run, as <condition>_best_network.*."""
+    written = []
+    for exp in experiments:
+        champion = exp.path / f"run-{stats.best_run(exp):02d}" / "champion.json"
+        if not champion.is_file():
+            continue
+        try:
+            genome, _, _ = genome_graph.read_genome(champion)
+            names = genome_graph.find_joint_names(champion)
+            title = f"{style.label(exp.name)}, best run: {champion.parent.name}"
+            written += genome_graph.render(genome_graph.to_dot(genome, names, title=title),
+                                           out_dir / f"{exp.name}_best_network")
+        except InputError as e:
+            notes.append(f"{exp.name}: network not drawn ({e})")
+        except (RuntimeError, OSError, subprocess.CalledProcessError) as e:
+            notes.append(f"{exp.name}: network not drawn ({e})")
+    return written
 
 
 def main(argv=None):
@@ -135,6 +156,8 @@ def main(argv=None):
         written += figures.final_boxplot(experiments, table, colours, baseline, out_dir,
                                          "final_fitness_all",
                                          "Final-generation best fitness, every condition")
+
+    written += draw_best_networks(curve_exps, out_dir, notes)
 
     rob = load_robustness(root, experiments)
     if rob is not None:
