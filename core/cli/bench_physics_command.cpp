@@ -39,6 +39,7 @@ namespace fs = std::filesystem;
 
 struct BenchPhysicsOptions {
   std::string backend;  // empty: the experiment's
+  std::string params;   // JSON object overriding plugin parameters
   std::string experiment = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/nodev.json";
   int threads = 0;  // 0: all cores
   int evaluations = 100;
@@ -160,6 +161,14 @@ int bench_physics(const BenchPhysicsOptions& options) {
                                                        nlohmann::json::object(), "", "--backend");
     config.physics.plugin = options.backend;
   }
+  if (!options.params.empty()) {
+    const nlohmann::json overrides = nlohmann::json::parse(options.params, nullptr, false);
+    if (!overrides.is_object()) throw InputError("", "--params", "a JSON object");
+    nlohmann::json merged = config.physics.params;
+    merged.update(overrides);
+    config.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, config.physics.plugin,
+                                                       merged, "--params", "/physics");
+  }
   const Evaluator evaluator(config, plugins);
   const MorphologyParameters morphology = evaluator.morphology_at(config.generations);
   const RobotInstance robot = evaluator.robot_for(morphology);
@@ -187,6 +196,7 @@ int bench_physics(const BenchPhysicsOptions& options) {
 
   nlohmann::json report{{"backend", config.physics.plugin},
                         {"backend_version", info != nullptr ? info->version : ""},
+                        {"backend_params", config.physics.params},
                         {"experiment", config.name},
                         {"robot", robot.name},
                         {"physics_steps_per_evaluation", probe.physics_steps},
@@ -243,6 +253,9 @@ void add_bench_physics_command(CLI::App& bench, Action& action) {
       "physics", "Evaluations per second of the quadruped per physics backend vs a bare ODE loop");
   command->add_option("--backend", options->backend,
                       "Physics plugin to measure (default: the experiment's)");
+  command->add_option("--params", options->params,
+                      "JSON object overriding the backend's parameters, e.g. "
+                      "'{\"solver_iterations\": 10}'");
   command
       ->add_option("--experiment", options->experiment,
                    "Experiment whose robot, controller and evaluation are timed")

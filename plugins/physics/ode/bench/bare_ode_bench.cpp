@@ -78,6 +78,9 @@ double evaluate(const morphodev::RobotInstance& robot, const morphodev::ode::Bod
   t_random = 0;
   World w;
   w.world = dWorldCreate();
+  dThreadingImplementationID threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(w.world, dThreadingImplementationGetFunctions(threading),
+                                       threading);
   dWorldSetGravity(w.world, 0, 0, -9.81);
   dWorldSetERP(w.world, s.erp);
   dWorldSetCFM(w.world, s.cfm);
@@ -188,7 +191,9 @@ double evaluate(const morphodev::RobotInstance& robot, const morphodev::ode::Bod
   dJointGroupDestroy(w.contacts);
   dSpaceDestroy(space);
   dGeomDestroy(w.ground);
+  dWorldSetStepThreadingImplementation(w.world, nullptr, nullptr);
   dWorldDestroy(w.world);
+  dThreadingFreeImplementation(threading);
   return x;
 }
 
