@@ -73,7 +73,7 @@ class Scene:
         ax.set_xlim(cx - h, cx + h)
         ax.set_ylim(cy - h, cy + h)
         ax.set_zlim(0, self.ztop)
-        ax.set_box_aspect((1, 1, self.ztop / (2 * h)), zoom=1.25)
+        ax.set_box_aspect((1, 1, self.ztop / (2 * h)), zoom=1.4)
         ax.view_init(elev=ELEVATION, azim=AZIMUTH)
         ax.set_axis_off()
         if caption:
@@ -102,21 +102,20 @@ class Scene:
 def strip(scene, times, out_dir, stem):
     """A row of snapshots at the given times, saved as stem.png and stem.pdf."""
     n = len(times)
-    fig = plt.figure(figsize=(2.0 * n, 1.7))
+    fig = plt.figure(figsize=(2.0 * n, 1.55))
     for k, t in enumerate(times):
-        ax = fig.add_subplot(1, n, k + 1, projection="3d")
+        ax = fig.add_axes([k / n, 0.02, 1.0 / n, 1.2], projection="3d")
         t_drawn = scene.draw(ax, t, caption=False)
         main = scene.frame(t_drawn)[0]
         x = float(main[main["body"] == scene.main]["x"].iloc[0])
-        fig.text((k + 0.5) / n, 0.15, scene.caption(t_drawn, x), ha="center", va="top",
+        fig.text((k + 0.5) / n, 0.17, scene.caption(t_drawn, x), ha="center", va="top",
                  fontsize=8)
-    fig.subplots_adjust(left=0, right=1, top=1.0, bottom=0.13, wspace=0.0)
     fig.text(0.5, 0.0, f"ground squares {GROUND_CELL * 100:.0f} cm; dashed: path of the "
                          f"{scene.main}", ha="center", va="bottom", fontsize=7, color="#444444")
     paths = []
     for ext in ("png", "pdf"):
         path = out_dir / f"{stem}.{ext}"
-        fig.savefig(path, dpi=200)
+        fig.savefig(path, dpi=200, bbox_inches=fig.bbox_inches)  # the page, not the 3-D boxes
         paths.append(path)
     plt.close(fig)
     return paths
