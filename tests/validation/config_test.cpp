@@ -55,6 +55,11 @@ TEST_CASE("the resolved experiment reloads to the same experiment") {
   const fs::path elsewhere = fs::path(MORPHODEV_BINARY_DIR) / "resolved" / "experiment.json";
   const ExperimentConfig again = morphodev::parse_experiment(resolved, elsewhere, plugins());
   CHECK(again.to_json() == resolved);
+  // As written into a result folder, with the versions that made it.
+  json recorded = resolved;
+  recorded["morphodev_version"] = "0.1.0";
+  recorded["physics"]["version"] = "1.0.0";
+  CHECK(morphodev::parse_experiment(recorded, elsewhere, plugins()).to_json() == resolved);
 }
 
 TEST_CASE("an experiment that extends another is merged onto it") {
