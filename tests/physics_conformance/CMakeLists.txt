@@ -24,3 +24,4 @@ function(morphodev_add_physics_conformance plugin target)
 endfunction()
 
 morphodev_add_physics_conformance(physics.ode morphodev_plugin_physics_ode)
+morphodev_add_physics_conformance(physics.simbody morphodev_plugin_physics_simbody)

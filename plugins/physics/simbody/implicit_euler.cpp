@@ -1,5 +1,6 @@
 #include "implicit_euler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,6 +22,50 @@ Eigen::MatrixXd dense(const SimTK::Matrix& m) {
 
 }  // namespace
 
+Eigen::VectorXd ImplicitEuler::solve_with_servos(double h) {
+  // Active set: an unsaturated servo is implicit (torque k_v (target - u_new), damping k_v on
+  // the diagonal); a servo whose implicit torque would exceed max_effort is held at +-max_effort.
+  // udot (in rhs_) already holds the explicit torque, so each servo's rhs is corrected by
+  // h (torque wanted - explicit torque).
+  const double kv = model_.servo_velocity_gain;
+  const std::vector<ServoChannel>& channels = model_.servos->channels();
+  const size_t count = channels.size();
+  saturated_.assign(count, 0);
+  Eigen::VectorXd du;
+  for (size_t round = 0; round <= count; ++round) {
+    servo_a_ = a_;
+    servo_rhs_ = rhs_;
+    for (size_t c = 0; c < count; ++c) {
+      const int i = servo_index_[c];
+      if (saturated_[c] != 0) {
+        const double limit = saturated_[c] > 0 ? channels[c].max_effort : -channels[c].max_effort;
+        servo_rhs_[i] += h * (limit - servo_torque_[c]);
+      } else {
+        // torque(u_new) = k_v (target - u0 - du) = explicit torque - k_v du.
+        servo_rhs_[i] += h * (kv * (channels[c].target_speed - u0_[i]) - servo_torque_[c]);
+        servo_a_(i, i) += h * kv;
+      }
+    }
+    solver_.compute(servo_a_);
+    if (solver_.info() != Eigen::Success) throw std::runtime_error("singular step matrix");
+    du = solver_.solve(servo_rhs_);
+    bool changed = false;
+    // Servos only ever join the held set, so this ends within `count` rounds, with every free
+    // servo inside its effort limit.
+    for (size_t c = 0; c < count; ++c) {
+      if (saturated_[c] != 0) continue;
+      const int i = servo_index_[c];
+      const double torque = kv * (channels[c].target_speed - u0_[i] - du[i]);
+      if (std::abs(torque) > channels[c].max_effort) {
+        saturated_[c] = torque > 0 ? 1 : -1;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  return du;
+}
+
 void ImplicitEuler::step(SimTK::State& state, double h) {
   const SimTK::MultibodySystem& system = model_.system;
   const SimTK::SimbodyMatterSubsystem& matter = model_.matter;
@@ -37,11 +82,16 @@ void ImplicitEuler::step(SimTK::State& state, double h) {
   }
   a_ = dense(mass_);
   rhs_ = h * (a_ * udot_);
-  // Servos: torque = k_v (target - u) while unsaturated, damping k_v.
+  // Servos, torque = clamp(k_v (target - u), +-max_effort): see solve_with_servos().
   const double kv = model_.servo_velocity_gain;
-  for (const ServoChannel& channel : model_.servos->channels()) {
-    const int i = channel.body.getFirstUIndex(state);
-    if (std::abs(kv * (channel.target_speed - u[i])) < channel.max_effort) a_(i, i) += h * kv;
+  const std::vector<ServoChannel>& channels = model_.servos->channels();
+  servo_index_.resize(channels.size());
+  servo_torque_.resize(channels.size());
+  for (size_t c = 0; c < channels.size(); ++c) {
+    const int i = channels[c].body.getFirstUIndex(state);
+    servo_index_[c] = i;
+    servo_torque_[c] = std::clamp(kv * (channels[c].target_speed - u[i]), -channels[c].max_effort,
+                                  channels[c].max_effort);
   }
   // Joint limit stops: f = -k x (1 + d qdot) beyond a limit.
   for (const ModelJoint& joint : model_.joints) {
@@ -78,9 +128,7 @@ void ImplicitEuler::step(SimTK::State& state, double h) {
     }
     a_.noalias() += j.transpose() * weights_.asDiagonal() * j;
   }
-  solver_.compute(a_);
-  if (solver_.info() != Eigen::Success) throw std::runtime_error("singular step matrix");
-  const Eigen::VectorXd du = solver_.solve(rhs_);
+  const Eigen::VectorXd du = solve_with_servos(h);
   u_.resize(n);
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(du[i])) throw std::runtime_error("non-finite velocity update");

@@ -27,7 +27,14 @@ class ImplicitEuler {
   void step(SimTK::State& state, double h);
 
  private:
+  Eigen::VectorXd solve_with_servos(double h);
+
   const SimbodyModel& model_;
+  std::vector<int> servo_index_;
+  std::vector<double> servo_torque_;
+  std::vector<int> saturated_;  // 0 implicit, +1 / -1 held at +-max_effort
+  Eigen::MatrixXd servo_a_;
+  Eigen::VectorXd servo_rhs_;
   SimTK::Matrix mass_;
   SimTK::Matrix jacobian_;
   SimTK::Vector qdot_;

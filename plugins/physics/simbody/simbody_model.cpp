@@ -36,12 +36,6 @@ void check_body(const BodyInstance& body, size_t index) {
   }
 }
 
-SimTK::Body::Rigid rigid_body(const BodyInstance& body) {
-  const SimTK::Vec3 half = to_simtk(body.size) / 2.0;
-  const SimTK::UnitInertia unit = SimTK::UnitInertia::brick(half[0], half[1], half[2]);
-  return SimTK::Body::Rigid(SimTK::MassProperties(body.mass, SimTK::Vec3(0), unit * body.mass));
-}
-
 /// Order in which bodies are created: parents before children; for every body except the root
 /// the index of the joint that mobilises it.
 std::vector<int> joint_of_body(const RobotInstance& robot) {
@@ -72,6 +66,31 @@ std::vector<int> joint_of_body(const RobotInstance& robot) {
   return joint_of;
 }
 
+/// Bodies in an order where every parent comes before its children.
+std::vector<size_t> creation_order(const RobotInstance& robot, const std::vector<int>& joint_of) {
+  const size_t n = robot.bodies.size();
+  std::vector<size_t> order{0};
+  std::vector<bool> placed(n, false);
+  placed[0] = true;
+  while (order.size() < n) {
+    bool progress = false;
+    for (size_t b = 1; b < n; ++b) {
+      if (placed[b]) continue;
+      const int j = joint_of[b];
+      if (j < 0) {
+        throw std::invalid_argument("body " + std::to_string(b) + " '" + robot.bodies[b].name +
+                                    "' is not the child of any joint");
+      }
+      if (!placed[static_cast<size_t>(robot.joints[static_cast<size_t>(j)].parent)]) continue;
+      placed[b] = true;
+      order.push_back(b);
+      progress = true;
+    }
+    if (!progress) throw std::invalid_argument("the joints do not form a tree rooted at body 0");
+  }
+  return order;
+}
+
 /// Sphere centres in the body frame: each corner pulled inside by the radius, so the spheres
 /// touch the box faces. With bottom_corners, the 4 corners lowest in the world at the start.
 std::vector<SimTK::Vec3> sphere_centres(const BodyInstance& body, const SimbodyParameters& p) {
@@ -95,11 +114,13 @@ std::vector<SimTK::Vec3> sphere_centres(const BodyInstance& body, const SimbodyP
   return centres;
 }
 
-void add_contacts(SimbodyModel& model, const SimTK::MobilizedBody& mobod, const BodyInstance& body,
+void add_contacts(SimbodyModel& model, const SimTK::MobilizedBody& mobod,
+                  const SimTK::Transform& offset, const BodyInstance& body,
                   const SimbodyParameters& p) {
   // The half space is x > 0 of its frame: turn +x to point down, into the ground z < 0.
   const SimTK::Transform ground_frame(SimTK::Rotation(SimTK::Pi / 2, SimTK::YAxis), SimTK::Vec3(0));
-  for (const SimTK::Vec3& centre : sphere_centres(body, p)) {
+  for (const SimTK::Vec3& local : sphere_centres(body, p)) {
+    const SimTK::Vec3 centre = offset * local;
     model.contact_model->add_sphere(mobod, centre);
     ++model.contact_spheres;
     if (p.contact_model != ContactModel::kSmoothSphereHalfSpace) continue;
@@ -147,70 +168,105 @@ std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
   }
 
   const size_t n = robot.bodies.size();
+  const std::vector<size_t> order = creation_order(robot, joint_of);
+  // A body on a locked joint becomes part of its parent's Simbody body (its "host") when
+  // merging; otherwise it gets a Weld mobilizer.
+  std::vector<size_t> host(n);
+  model->offsets.assign(n, SimTK::Transform());
+  std::vector<SimTK::Transform> start(n);
+  for (size_t b = 0; b < n; ++b) start[b] = start_transform(robot.bodies[b]);
+  for (size_t b : order) {
+    const int j = joint_of[b];
+    host[b] = b;
+    if (j >= 0 && params.merge_locked_joints && robot.joints[static_cast<size_t>(j)].locked) {
+      host[b] = host[static_cast<size_t>(robot.joints[static_cast<size_t>(j)].parent)];
+      model->offsets[b] = ~start[host[b]] * start[b];
+    }
+  }
+  // Mass properties of each host, about its own origin (its box centre), in its frame.
+  std::vector<double> mass(n, 0.0);
+  std::vector<SimTK::Vec3> moment(n, SimTK::Vec3(0));
+  std::vector<std::array<std::array<double, 3>, 3>> inertia(n, {{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}});
+  for (size_t b = 0; b < n; ++b) {
+    const BodyInstance& body = robot.bodies[b];
+    const SimTK::Vec3 half = to_simtk(body.size) / 2.0;
+    const SimTK::UnitInertia unit = SimTK::UnitInertia::brick(half[0], half[1], half[2]);
+    const double own[3] = {unit.getMoments()[0] * body.mass, unit.getMoments()[1] * body.mass,
+                           unit.getMoments()[2] * body.mass};
+    const SimTK::Rotation& r = model->offsets[b].R();
+    const SimTK::Vec3& c = model->offsets[b].p();
+    const size_t h = host[b];
+    mass[h] += body.mass;
+    moment[h] += body.mass * c;
+    // R diag(own) R^T + m (|c|^2 1 - c c^T), the parallel axis theorem in the host frame.
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        double rotated = 0.0;
+        for (int a = 0; a < 3; ++a) rotated += r[i][a] * own[a] * r[k][a];
+        const double shift =
+            body.mass * ((i == k ? c[0] * c[0] + c[1] * c[1] + c[2] * c[2] : 0.0) - c[i] * c[k]);
+        inertia[h][i][k] += rotated + shift;
+      }
+    }
+  }
+  auto host_body = [&](size_t h) {
+    const auto& i = inertia[h];
+    const SimTK::Inertia about_origin(SimTK::Vec3(i[0][0], i[1][1], i[2][2]),
+                                      SimTK::Vec3(i[0][1], i[0][2], i[1][2]));
+    return SimTK::Body::Rigid(SimTK::MassProperties(mass[h], moment[h] / mass[h], about_origin));
+  };
+
   model->bodies.resize(n);
   model->joints.resize(robot.joints.size());
-  std::vector<bool> built(n, false);
-  // The root floats freely; its coordinates are set from the start pose in start_state().
+  // The root floats freely; its coordinates are set from the start pose in set_start_state().
   model->bodies[0] = SimTK::MobilizedBody::Free(model->matter.Ground(), SimTK::Transform(),
-                                                rigid_body(robot.bodies[0]), SimTK::Transform());
-  built[0] = true;
-  // Create children after their parents, sweeping until no body can be added.
-  size_t remaining = n - 1;
-  while (remaining > 0) {
-    bool progress = false;
-    for (size_t b = 1; b < n; ++b) {
-      const int j = joint_of[b];
-      if (built[b]) continue;
-      if (j < 0) {
-        throw std::invalid_argument("body " + std::to_string(b) + " '" + robot.bodies[b].name +
-                                    "' is not the child of any joint");
-      }
-      const JointInstance& joint = robot.joints[static_cast<size_t>(j)];
-      if (!built[static_cast<size_t>(joint.parent)]) continue;
-      const SimTK::Transform x_gp =
-          start_transform(robot.bodies[static_cast<size_t>(joint.parent)]);
-      const SimTK::Transform x_gc = start_transform(robot.bodies[b]);
-      const SimTK::UnitVec3 axis(to_simtk(joint.axis));
-      // Pin turns about its frame's z, Slider moves along its frame's x.
-      const bool slider = joint.type == JointType::kPrismatic;
-      const SimTK::Transform x_gj(
-          slider ? SimTK::Rotation(axis, SimTK::XAxis) : SimTK::Rotation(axis, SimTK::ZAxis),
-          to_simtk(joint.anchor));
-      const SimTK::Transform x_pf = ~x_gp * x_gj;
-      const SimTK::Transform x_bm = ~x_gc * x_gj;
-      SimTK::MobilizedBody& parent = model->bodies[static_cast<size_t>(joint.parent)];
-      const SimTK::Body::Rigid body = rigid_body(robot.bodies[b]);
-      ModelJoint& mj = model->joints[static_cast<size_t>(j)];
-      if (joint.locked) {
-        mj.kind = MobilizerKind::kWeld;
-        model->bodies[b] = SimTK::MobilizedBody::Weld(parent, x_pf, body, x_bm);
-      } else if (slider) {
-        mj.kind = MobilizerKind::kSlider;
-        model->bodies[b] = SimTK::MobilizedBody::Slider(parent, x_pf, body, x_bm);
-      } else {
-        mj.kind = MobilizerKind::kPin;
-        model->bodies[b] = SimTK::MobilizedBody::Pin(parent, x_pf, body, x_bm);
-      }
+                                                host_body(0), SimTK::Transform());
+  for (size_t b : order) {
+    if (b == 0) continue;
+    const int j = joint_of[b];
+    const JointInstance& joint = robot.joints[static_cast<size_t>(j)];
+    ModelJoint& mj = model->joints[static_cast<size_t>(j)];
+    mj.lower = joint.lower;
+    mj.upper = joint.upper;
+    if (host[b] != b) {
+      mj.kind = MobilizerKind::kWeld;
+      model->bodies[b] = model->bodies[host[b]];
       mj.child = model->bodies[b];
-      mj.lower = joint.lower;
-      mj.upper = joint.upper;
-      if (!joint.locked) {
-        SimTK::Force::MobilityLinearStop(model->forces, mj.child, SimTK::MobilizerQIndex(0),
-                                         params.limit_stiffness, params.limit_dissipation,
-                                         joint.lower, joint.upper);
-        if (joint.servo.gain > 0.0 && joint.servo.max_effort > 0.0) {
-          mj.servo = model->servos->add_channel(mj.child, joint.servo.max_effort);
-        }
-      }
-      built[b] = true;
-      --remaining;
-      progress = true;
+      continue;
     }
-    if (!progress) throw std::invalid_argument("the joints do not form a tree rooted at body 0");
+    const size_t parent_host = host[static_cast<size_t>(joint.parent)];
+    const SimTK::UnitVec3 axis(to_simtk(joint.axis));
+    // Pin turns about its frame's z, Slider moves along its frame's x.
+    const bool slider = joint.type == JointType::kPrismatic;
+    const SimTK::Transform x_gj(
+        slider ? SimTK::Rotation(axis, SimTK::XAxis) : SimTK::Rotation(axis, SimTK::ZAxis),
+        to_simtk(joint.anchor));
+    const SimTK::Transform x_pf = ~start[parent_host] * x_gj;
+    const SimTK::Transform x_bm = ~start[b] * x_gj;
+    SimTK::MobilizedBody& parent = model->bodies[parent_host];
+    if (joint.locked) {
+      mj.kind = MobilizerKind::kWeld;
+      model->bodies[b] = SimTK::MobilizedBody::Weld(parent, x_pf, host_body(b), x_bm);
+    } else if (slider) {
+      mj.kind = MobilizerKind::kSlider;
+      model->bodies[b] = SimTK::MobilizedBody::Slider(parent, x_pf, host_body(b), x_bm);
+    } else {
+      mj.kind = MobilizerKind::kPin;
+      model->bodies[b] = SimTK::MobilizedBody::Pin(parent, x_pf, host_body(b), x_bm);
+    }
+    mj.child = model->bodies[b];
+    if (!joint.locked) {
+      SimTK::Force::MobilityLinearStop(model->forces, mj.child, SimTK::MobilizerQIndex(0),
+                                       params.limit_stiffness, params.limit_dissipation,
+                                       joint.lower, joint.upper);
+      if (joint.servo.gain > 0.0 && joint.servo.max_effort > 0.0) {
+        mj.servo = model->servos->add_channel(mj.child, joint.servo.max_effort);
+      }
+    }
   }
   for (size_t b = 0; b < n; ++b) {
     if (robot.bodies[b].collides_with_ground) {
-      add_contacts(*model, model->bodies[b], robot.bodies[b], params);
+      add_contacts(*model, model->bodies[b], model->offsets[b], robot.bodies[b], params);
     }
   }
   model->system.realizeTopology();

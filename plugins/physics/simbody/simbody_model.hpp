@@ -42,8 +42,11 @@ struct SimbodyModel {
   SimTK::SimbodyMatterSubsystem matter{system};
   /// Gravity, contacts, limits and servos.
   SimTK::GeneralForceSubsystem forces{system};
-  /// One entry per RobotInstance body, same order.
+  /// One entry per RobotInstance body, same order: the Simbody body carrying it (its own, or
+  /// the body it was merged into across locked joints).
   std::vector<SimTK::MobilizedBody> bodies;
+  /// Pose of each RobotInstance body in the frame of its Simbody body (identity unless merged).
+  std::vector<SimTK::Transform> offsets;
   /// One entry per RobotInstance joint, same order.
   std::vector<ModelJoint> joints;
   /// The servos; owned by `forces`.

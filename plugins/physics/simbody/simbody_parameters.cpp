@@ -30,6 +30,10 @@ const char* const kParametersSchema = R"schema({
       "description": "relative accuracy with error_control",
       "type": "number", "exclusiveMinimum": 0, "maximum": 1, "default": 0.001
     },
+    "merge_locked_joints": {
+      "description": "bodies on locked joints become part of their parent body (else Weld mobilizers)",
+      "type": "boolean", "default": true
+    },
     "contact_model": {
       "description": "hunt_crossley: one element for all spheres; smooth_sphere_half_space: Simbody's element per sphere",
       "enum": ["hunt_crossley", "smooth_sphere_half_space"], "default": "hunt_crossley"
@@ -44,7 +48,7 @@ const char* const kParametersSchema = R"schema({
     },
     "stiffness": {
       "description": "plane-strain modulus of the Hertz contact in N/m^2",
-      "type": "number", "exclusiveMinimum": 0, "default": 2e7
+      "type": "number", "exclusiveMinimum": 0, "default": 1e8
     },
     "dissipation": {
       "description": "Hunt-Crossley dissipation in s/m",
@@ -60,7 +64,7 @@ const char* const kParametersSchema = R"schema({
     },
     "transition_velocity": {
       "description": "slip speed in m/s below which friction grows linearly with slip",
-      "type": "number", "exclusiveMinimum": 0, "default": 0.05
+      "type": "number", "exclusiveMinimum": 0, "default": 0.001
     },
     "hertz_smoothing": {
       "description": "sharpness in 1/m of the tanh switching the Hertz force on at contact",
@@ -76,7 +80,7 @@ const char* const kParametersSchema = R"schema({
     },
     "limit_stiffness": {
       "description": "stiffness of the joint limit stops in N m/rad (N/m for sliders)",
-      "type": "number", "exclusiveMinimum": 0, "default": 200.0
+      "type": "number", "exclusiveMinimum": 0, "default": 100000.0
     },
     "limit_dissipation": {
       "description": "dissipation of the joint limit stops in s/rad (s/m for sliders)",
@@ -84,7 +88,7 @@ const char* const kParametersSchema = R"schema({
     },
     "servo_velocity_gain": {
       "description": "k_v in N m s/rad: servo torque = clamp(k_v (target speed - speed), +-max_effort)",
-      "type": "number", "exclusiveMinimum": 0, "default": 0.5
+      "type": "number", "exclusiveMinimum": 0, "default": 10.0
     }
   }
 })schema";
@@ -129,6 +133,7 @@ SimbodyParameters parse_parameters(const nlohmann::json& params) {
                                       "substeps",
                                       "error_control",
                                       "accuracy",
+                                      "merge_locked_joints",
                                       "contact_model",
                                       "contact_spheres",
                                       "contact_sphere_radius",

@@ -40,6 +40,8 @@ struct SimbodyParameters {
   bool error_control = false;
   /// Relative accuracy with error control.
   double accuracy = 1e-3;
+  /// Merge bodies joined by locked joints into one Simbody body (else Weld mobilizers).
+  bool merge_locked_joints = true;
   /// Contact force element.
   ContactModel contact_model = ContactModel::kHuntCrossley;
   /// Contact sphere placement.
@@ -47,7 +49,7 @@ struct SimbodyParameters {
   /// Radius of each contact sphere in m.
   double contact_sphere_radius = 0.002;
   /// Plane-strain modulus of the contact in N/m^2.
-  double stiffness = 2e7;
+  double stiffness = 1e8;
   /// Hunt-Crossley dissipation in s/m.
   double dissipation = 1.0;
   /// Coulomb friction coefficient (static and dynamic).
@@ -55,7 +57,7 @@ struct SimbodyParameters {
   /// Viscous friction coefficient in s/m.
   double viscous_friction = 0.0;
   /// Slip speed in m/s below which friction is proportional to slip speed.
-  double transition_velocity = 0.05;
+  double transition_velocity = 0.001;
   /// Sharpness (1/m) of the tanh that switches the Hertz force on at zero penetration.
   double hertz_smoothing = 1e5;
   /// Sharpness (s/m) of the tanh that cuts the Hunt-Crossley force when it would pull.
@@ -63,11 +65,11 @@ struct SimbodyParameters {
   /// Regularising constant inside the Hertz force's square root, in m^2.
   double constant_contact_force = 1e-12;
   /// Stiffness of the joint limit stops in N m/rad (or N/m).
-  double limit_stiffness = 200.0;
+  double limit_stiffness = 1e5;
   /// Dissipation of the joint limit stops in s/rad (or s/m).
   double limit_dissipation = 1.0;
   /// Servo velocity gain k_v in N m s/rad: torque = clamp(k_v * speed error, +-max_effort).
-  double servo_velocity_gain = 0.5;
+  double servo_velocity_gain = 10.0;
 };
 
 /// Reads validated parameters (defaults already filled in); missing keys keep the defaults.

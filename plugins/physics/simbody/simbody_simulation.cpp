@@ -134,8 +134,13 @@ void SimbodySimulation::update_servo_speeds() {
 }
 
 void SimbodySimulation::step() {
-  if (!observation_.sane) return;
   const long long next = steps_ + 1;
+  if (!observation_.sane) {
+    // A broken simulation only lets time pass.
+    steps_ = next;
+    observation_.time = static_cast<double>(steps_) * settings_.step;
+    return;
+  }
   try {
     update_servo_speeds();
     if (implicit_) {
@@ -146,6 +151,8 @@ void SimbodySimulation::step() {
       advance(static_cast<double>(next) * settings_.step);
     }
   } catch (const std::exception&) {
+    steps_ = next;
+    observation_.time = static_cast<double>(steps_) * settings_.step;
     observation_.sane = false;
     return;
   }
@@ -171,8 +178,10 @@ void SimbodySimulation::update_observation() {
   bool ok = true;
   for (size_t b = 0; b < robot_.bodies.size(); ++b) {
     const SimTK::MobilizedBody& mobod = model_->bodies[b];
-    const SimTK::Transform& x = mobod.getBodyTransform(state);
-    const SimTK::SpatialVec& v = mobod.getBodyVelocity(state);
+    const SimTK::Transform& host = mobod.getBodyTransform(state);
+    const SimTK::Transform x = host * model_->offsets[b];
+    SimTK::SpatialVec v = mobod.getBodyVelocity(state);
+    v[1] += v[0] % (host.R() * model_->offsets[b].p());
     const SimTK::Quaternion q = x.R().convertRotationToQuaternion();
     BodyState& out = observation_.bodies[b];
     out.pose.position = {x.p()[0], x.p()[1], x.p()[2]};
