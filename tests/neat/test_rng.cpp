@@ -18,7 +18,7 @@ TEST_CASE("rng: the same seed gives the same sequence, another seed another one"
   REQUIRE(differs);
 }
 
-TEST_CASE("rng: uniform stays in [0,1) and below(n) covers [0,n)") {
+TEST_CASE("rng: uniform stays below 1 and at least 0, below(n) covers 0 to n-1") {
   Rng rng(7);
   std::set<std::size_t> seen;
   double lo = 1.0, hi = 0.0, sum = 0.0;

@@ -57,7 +57,8 @@ class Population {
   int generation() const { return generation_; }
   /// This generation's individuals, to be evaluated in any order on any thread by the caller.
   const std::vector<Genome>& genomes() const { return genomes_; }
-  /// Sets the fitness of genome `index` (finite). @throws std::out_of_range, std::invalid_argument.
+  /// Sets the fitness of genome `index` (finite). Calls for distinct indices may run on
+  /// different threads at once. @throws std::out_of_range, std::invalid_argument.
   void set_fitness(std::size_t index, double fitness);
   /// The fitness set for genome `index` (NaN while unset).
   double fitness(std::size_t index) const { return fitness_.at(index); }
