@@ -49,6 +49,7 @@ struct Settings {
   int max_contacts = 4;
   double contact_erp = 0.2, contact_cfm = 1e-3, surface_layer = 0.0001;
   bool merge = true;
+  bool direct = false;
   double step = 0.005;
 };
 
@@ -183,7 +184,11 @@ double evaluate(const morphodev::RobotInstance& robot, const morphodev::ode::Bod
         dJointSetHingeParam(servos[i].joint, dParamVel, v);
       }
       dSpaceCollide2(reinterpret_cast<dGeomID>(space), w.ground, &w, &near_ground);
-      dWorldQuickStep(w.world, s.step);
+      if (s.direct) {
+        dWorldStep(w.world, s.step);
+      } else {
+        dWorldQuickStep(w.world, s.step);
+      }
       dJointGroupEmpty(w.contacts);
     }
   }
@@ -229,6 +234,7 @@ int main(int argc, char** argv) {
     s.surface_layer = p.value("contact_surface_layer", s.surface_layer);
     s.merge = p.value("merge_locked_joints", s.merge);
     s.step = p.value("step", s.step);
+    s.direct = p.value("solver", std::string("quickstep")) == "direct";
     std::vector<std::vector<double>> targets;
     std::ifstream in(argv[4]);
     for (std::string line; std::getline(in, line);) {
