@@ -41,7 +41,7 @@ NeatParameters xor_parameters();
 /// 150, add-link 0.05, untuned.
 NeatParameters pole_parameters();
 /// Double pole balancing without velocities (damped fitness): population 1,000, c3 = 3,
-/// threshold 4, recurrent links allowed.
+/// threshold 4, add-link 0.3, recurrent links allowed.
 NeatParameters pole_nv_parameters();
 
 /// XOR fitness of a genome: (4 - sum |output - target|)^2 over the four patterns, network

@@ -64,12 +64,13 @@ NeatParameters pole_parameters() {
 }
 
 NeatParameters pole_nv_parameters() {
-  // The paper's larger-population setting: 1,000 genomes, c3 = 3, threshold 4; recurrent
-  // links are needed to estimate the missing velocities.
+  // The paper's larger-population setting: 1,000 genomes, c3 = 3, threshold 4, add-link 0.3;
+  // recurrent links are needed to estimate the missing velocities.
   NeatParameters p = paper_2002();
   p.population_size = 1000;
   p.weight_diff_coeff = 3.0;
   p.compat_threshold = 4.0;
+  p.mutate_add_link_prob = 0.3;  // the paper's value for large populations
   p.recurrent_prob = 0.5;
   p.recurrent_loop_prob = 0.3;
   return p;
