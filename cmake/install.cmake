@@ -20,3 +20,7 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/morphodevConfigVersion.cmake
   cmake/morphodev_add_plugin.cmake
   DESTINATION ${MORPHODEV_CMAKE_DIR})
+
+# The analysis scripts that `morphodev analyze` runs with Debian's /usr/bin/python3.
+install(DIRECTORY tools/analysis/ DESTINATION ${CMAKE_INSTALL_DATADIR}/morphodev/analysis
+  PATTERN "__pycache__" EXCLUDE)
