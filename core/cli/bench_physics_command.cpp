@@ -60,9 +60,10 @@ class Recorder final : public EvaluationObserver {
 };
 
 struct Throughput {
-  double one_thread = 0.0;   // evaluations per second
-  double all_threads = 0.0;  // evaluations per second
-  double cpu_ms = 0.0;       // CPU milliseconds per evaluation, one thread
+  double one_thread = 0.0;       // evaluations per second
+  double all_threads = 0.0;      // evaluations per second
+  double cpu_ms = 0.0;           // CPU milliseconds per evaluation, one thread
+  double parallel_cpu_ms = 0.0;  // process CPU milliseconds per evaluation, all threads
   double final_x = 0.0;
 };
 
@@ -81,12 +82,15 @@ Throughput measure_engine(const Evaluator& evaluator, const PhysicsBackend& phys
   t.one_thread = evaluations / seconds_since(start);
   t.cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / evaluations;
   tbb::task_arena arena(threads);
+  const std::clock_t parallel_cpu0 = std::clock();
   const auto parallel_start = std::chrono::steady_clock::now();
   arena.execute([&] {
     tbb::parallel_for(0, evaluations,
                       [&](int) { evaluator.evaluate_with(physics, genome, robot); });
   });
   t.all_threads = evaluations / seconds_since(parallel_start);
+  t.parallel_cpu_ms =
+      1000.0 * static_cast<double>(std::clock() - parallel_cpu0) / CLOCKS_PER_SEC / evaluations;
   return t;
 }
 
@@ -144,6 +148,7 @@ bool measure_bare(const ExperimentConfig& config, const MorphologyParameters& mo
   out.one_thread = result.value("one_thread_evaluations_per_second", 0.0);
   out.all_threads = result.value("all_threads_evaluations_per_second", 0.0);
   out.cpu_ms = result.value("cpu_ms_per_evaluation", 0.0);
+  out.parallel_cpu_ms = result.value("parallel_cpu_ms_per_evaluation", 0.0);
   out.final_x = result.value("final_x", 0.0);
   return true;
 }
@@ -207,11 +212,13 @@ int bench_physics(const BenchPhysicsOptions& options) {
                          {{"one_thread", engine.one_thread},
                           {"all_threads", engine.all_threads},
                           {"cpu_ms_per_evaluation", engine.cpu_ms},
+                          {"parallel_cpu_ms_per_evaluation", engine.parallel_cpu_ms},
                           {"scaling", engine.all_threads / engine.one_thread}}}};
   if (have_bare) {
     report["bare"] = {{"one_thread", bare.one_thread},
                       {"all_threads", bare.all_threads},
                       {"cpu_ms_per_evaluation", bare.cpu_ms},
+                      {"parallel_cpu_ms_per_evaluation", bare.parallel_cpu_ms},
                       {"scaling", bare.all_threads / bare.one_thread}};
     report["ratio_engine_over_bare"] = {{"one_thread", engine.one_thread / bare.one_thread},
                                         {"all_threads", engine.all_threads / bare.all_threads},
@@ -228,20 +235,26 @@ int bench_physics(const BenchPhysicsOptions& options) {
       config.physics.plugin.c_str(), report["backend_version"].get<std::string>().c_str(),
       robot.name.c_str(), config.name.c_str(), static_cast<long long>(probe.physics_steps),
       options.evaluations, load[0]);
-  std::printf("%-14s %14s %14s %9s %12s\n", "", "1 thread ev/s", "threads ev/s", "scaling",
-              "cpu ms/eval");
-  std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f\n", "engine", engine.one_thread,
-              engine.all_threads, engine.all_threads / engine.one_thread, engine.cpu_ms);
+  std::printf("%-14s %14s %14s %9s %12s %13s\n", "", "1 thread ev/s", "threads ev/s", "scaling",
+              "cpu ms/eval", "par. cpu ms");
+  std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f %13.2f\n", "engine", engine.one_thread,
+              engine.all_threads, engine.all_threads / engine.one_thread, engine.cpu_ms,
+              engine.parallel_cpu_ms);
   if (have_bare) {
-    std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f\n", "bare ODE loop", bare.one_thread,
-                bare.all_threads, bare.all_threads / bare.one_thread, bare.cpu_ms);
+    std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f %13.2f\n", "bare ODE loop", bare.one_thread,
+                bare.all_threads, bare.all_threads / bare.one_thread, bare.cpu_ms,
+                bare.parallel_cpu_ms);
     std::printf("%-14s %14.3f %14.3f %9s %12.3f\n", "engine/bare",
                 engine.one_thread / bare.one_thread, engine.all_threads / bare.all_threads, "",
                 bare.cpu_ms / engine.cpu_ms);
     std::printf("bare loop reproduces the engine's trajectory: %s\n",
                 bare.final_x == recorder.final_x ? "yes (bit-identical final position)" : "no");
   }
-  std::printf("threads: %d\n", threads);
+  std::printf(
+      "threads: %d; par. cpu ms = process CPU time per evaluation while all threads run "
+      "(equal to cpu ms/eval when nothing is shared: the scaling then only depends on "
+      "free cores)\n",
+      threads);
   return 0;
 }
 

@@ -272,6 +272,7 @@ int main(int argc, char** argv) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<size_t>(threads));
     tbb::task_arena arena(threads);
+    const std::clock_t cpu1 = std::clock();
     const auto t1 = clock::now();
     arena.execute([&] {
       tbb::parallel_for(0, evaluations, [&](int) {
@@ -280,11 +281,14 @@ int main(int argc, char** argv) {
       });
     });
     const double all = std::chrono::duration<double>(clock::now() - t1).count();
+    const double parallel_cpu_ms =
+        1000.0 * static_cast<double>(std::clock() - cpu1) / CLOCKS_PER_SEC / evaluations;
     nlohmann::json out{{"evaluations", evaluations},
                        {"threads", threads},
                        {"one_thread_evaluations_per_second", evaluations / one},
                        {"all_threads_evaluations_per_second", evaluations / all},
                        {"cpu_ms_per_evaluation", cpu_ms},
+                       {"parallel_cpu_ms_per_evaluation", parallel_cpu_ms},
                        {"final_x", final_x}};
     std::cout << out.dump() << '\n';
     return 0;
