@@ -162,8 +162,8 @@ int bench_physics(const BenchPhysicsOptions& options) {
   const PluginRegistry& plugins = PluginRegistry::instance();
   ExperimentConfig config = load_experiment(options.experiment, plugins);
   if (!options.backend.empty() && options.backend != config.physics.plugin) {
-    config.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, options.backend,
-                                                       nlohmann::json::object(), "", "--backend");
+    config.physics.params = plugins.resolve_parameters(
+        PluginKind::kPhysics, options.backend, nlohmann::json::object(), "--backend", "/physics");
     config.physics.plugin = options.backend;
   }
   if (!options.params.empty()) {
