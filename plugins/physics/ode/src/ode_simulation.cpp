@@ -82,6 +82,13 @@ OdeSimulation::OdeSimulation(const RobotInstance& robot, const PhysicsSettings& 
   if (!std::isfinite(settings.gravity)) refuse("gravity must be finite");
   prepare_thread();
   groups_ = group_bodies(robot_, parameters_.merge_locked_joints);
+  for (size_t j = 0; j < robot_.joints.size(); ++j) {  // before any ODE object exists
+    const JointInstance& joint = robot_.joints[j];
+    if (!groups_.merged_joint[j] && groups_.members[static_cast<size_t>(joint.parent)].group ==
+                                        groups_.members[static_cast<size_t>(joint.child)].group) {
+      refuse("joint '" + joint.name + "' closes a loop through locked joints");
+    }
+  }
 
   world_ = dWorldCreate();
   threading_ = dThreadingAllocateSelfThreadedImplementation();
@@ -181,7 +188,6 @@ void OdeSimulation::build_joints() {
     const JointInstance& joint = robot_.joints[j];
     const int gp = groups_.members[static_cast<size_t>(joint.parent)].group;
     const int gc = groups_.members[static_cast<size_t>(joint.child)].group;
-    if (gp == gc) refuse("joint '" + joint.name + "' closes a loop through locked joints");
     dBodyID parent = ode_bodies_[static_cast<size_t>(gp)];
     dBodyID child = ode_bodies_[static_cast<size_t>(gc)];
     dJointID id = nullptr;
