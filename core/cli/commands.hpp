@@ -28,6 +28,8 @@ void add_evaluate_command(CLI::App& app, Action& action);
 void add_robustness_command(CLI::App& app, Action& action);
 /// `morphodev analyze ...`
 void add_analyze_command(CLI::App& app, Action& action);
+/// `morphodev compare EXPERIMENT --physics A,B ...` (compare_command.cpp)
+void add_compare_command(CLI::App& app, Action& action);
 /// `morphodev bench neat|physics ...`
 void add_bench_command(CLI::App& app, Action& action);
 

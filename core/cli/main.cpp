@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::add_robustness_command(app, action);
   cli::add_analyze_command(app, action);
   cli::add_bench_command(app, action);
+  cli::add_compare_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
