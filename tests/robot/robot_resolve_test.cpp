@@ -83,16 +83,24 @@ TEST_CASE("the motion range scale halves the controlled joints' target ranges") 
   for (const morphodev::TargetRange& range : robot.controlled) {
     CHECK(range.lower == Approx(-kPi / 4));
     CHECK(range.upper == Approx(kPi / 4));
-    // The joint limits themselves do not change.
-    CHECK(robot.joints[range.joint].lower == Approx(-kPi / 2));
+    // The joint limits themselves (+-100 degrees) do not change.
+    CHECK(robot.joints[range.joint].lower == Approx(-kPi * 100.0 / 180.0));
   }
 }
 
-TEST_CASE("a motion range scale above 1 is clamped to the joint limits") {
+TEST_CASE("a motion range scale of 1.1 widens the target range to +-99 degrees") {
+  const RobotInstance robot = quadruped().resolve({{"motion_range_scale", 1.1}});
+  for (const morphodev::TargetRange& range : robot.controlled) {
+    CHECK(range.lower == Approx(-1.1 * kPi / 2));
+    CHECK(range.upper == Approx(1.1 * kPi / 2));
+  }
+}
+
+TEST_CASE("a motion range scale above the limits is clamped to the joint limits") {
   const RobotInstance robot = quadruped().resolve({{"motion_range_scale", 1.5}});
   for (const morphodev::TargetRange& range : robot.controlled) {
-    CHECK(range.lower == Approx(-kPi / 2));
-    CHECK(range.upper == Approx(kPi / 2));
+    CHECK(range.lower == Approx(-kPi * 100.0 / 180.0));
+    CHECK(range.upper == Approx(kPi * 100.0 / 180.0));
   }
 }
 

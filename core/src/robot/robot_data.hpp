@@ -21,6 +21,10 @@ struct RobotJointSpec {
   double lower = 0.0;
   /// Limits from the file (relative to the reference pose).
   double upper = 0.0;
+  /// The controller's nominal target range (default: the limits), before any scaling.
+  double target_lower = 0.0;
+  /// Upper end of the nominal target range.
+  double target_upper = 0.0;
   /// Locked position from the file.
   double locked_position = 0.0;
 };

@@ -131,6 +131,17 @@ std::vector<RobotJointSpec> parse_joints(const json& document,
       report(pointer + "/limits", "lower (" + number_text(spec.lower) + ") must be <= upper (" +
                                       number_text(spec.upper) + ")");
     }
+    spec.target_lower = spec.lower;
+    spec.target_upper = spec.upper;
+    if (item.contains("target_range")) {
+      spec.target_lower = item.at("target_range").at("lower").get<double>();
+      spec.target_upper = item.at("target_range").at("upper").get<double>();
+      if (spec.target_lower > spec.target_upper || spec.target_lower < spec.lower ||
+          spec.target_upper > spec.upper) {
+        report(pointer + "/target_range", "must satisfy limits.lower <= lower <= upper <= "
+                                          "limits.upper");
+      }
+    }
     joint.locked = item.value("locked", false);
     spec.locked_position = item.value("locked_position", 0.0);
     if (joint.locked && spec.lower <= spec.upper &&

@@ -176,8 +176,8 @@ RobotInstance RobotModel::resolve(const MorphologyParameters& values) const {
   }
   for (const int j : data.controlled) {
     const RobotJointSpec& spec = data.joints[j];
-    const double lower = std::clamp(spec.lower * scale[j], spec.lower, spec.upper);
-    const double upper = std::clamp(spec.upper * scale[j], spec.lower, spec.upper);
+    const double lower = std::clamp(spec.target_lower * scale[j], spec.lower, spec.upper);
+    const double upper = std::clamp(spec.target_upper * scale[j], spec.lower, spec.upper);
     robot.controlled.push_back(TargetRange{j, lower - position[j], upper - position[j]});
   }
   robot.tracked_point = data.tracked_point;
