@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "morphodev/development.hpp"
+
 namespace morphodev {
 
 /// A value that goes linearly from start (generation 0) to end (generation `generations`), then
@@ -74,5 +76,27 @@ inline std::string read_parameter_name(const nlohmann::json& params, const std::
   }
   return it->get<std::string>();
 }
+
+/// A development strategy that drives one named morphology parameter along a LinearSchedule,
+/// read from the plugin parameters "parameter", "start", "end" and "generations". A plugin
+/// derives from it and passes its own defaults.
+class LinearDevelopment : public DevelopmentStrategy {
+ public:
+  /// Reads the parameters; missing ones take the given defaults.
+  /// @throws std::invalid_argument naming the JSON pointer of a bad value.
+  LinearDevelopment(const nlohmann::json& params, const std::string& default_parameter,
+                    const LinearSchedule& default_schedule)
+      : parameter_(read_parameter_name(params, default_parameter)),
+        schedule_(read_linear_schedule(params, default_schedule)) {}
+
+  /// {parameter: schedule(generation)}.
+  MorphologyParameters at(const DevelopmentClock& clock) const override {
+    return {{parameter_, schedule_.at(clock.generation)}};
+  }
+
+ private:
+  std::string parameter_;
+  LinearSchedule schedule_;
+};
 
 }  // namespace morphodev

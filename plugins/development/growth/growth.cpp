@@ -2,8 +2,6 @@
 /// development.growth: one morphology parameter goes linearly from a start value to an end
 /// value, reaching it at generation N, then stays (the study's leg growth, 0 -> 0.075 m).
 
-#include <string>
-
 #include "morphodev/plugin.hpp"
 #include "morphodev/schedule.hpp"
 
@@ -41,19 +39,10 @@ constexpr const char* kGrowthSchema = R"json({
 })json";
 
 /// value(g) = start + (end - start) * min(g / N, 1) for one named morphology parameter.
-class Growth final : public morphodev::DevelopmentStrategy {
+class Growth final : public morphodev::LinearDevelopment {
  public:
   explicit Growth(const nlohmann::json& params)
-      : parameter_(morphodev::read_parameter_name(params, "leg_extension")),
-        schedule_(morphodev::read_linear_schedule(params, {0.0, 0.075, 60})) {}
-
-  morphodev::MorphologyParameters at(const morphodev::DevelopmentClock& clock) const override {
-    return {{parameter_, schedule_.at(clock.generation)}};
-  }
-
- private:
-  std::string parameter_;
-  morphodev::LinearSchedule schedule_;
+      : LinearDevelopment(params, "leg_extension", {0.0, 0.075, 60}) {}
 };
 
 }  // namespace

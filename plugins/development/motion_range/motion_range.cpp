@@ -3,8 +3,6 @@
 /// value to an end value by generation N, then stays (the study's motion-range liberation,
 /// 0.5 -> 1.0, i.e. +-45 deg -> +-90 deg).
 
-#include <string>
-
 #include "morphodev/plugin.hpp"
 #include "morphodev/schedule.hpp"
 
@@ -42,19 +40,10 @@ constexpr const char* kMotionRangeSchema = R"json({
 })json";
 
 /// value(g) = start + (end - start) * min(g / N, 1) for one named morphology parameter.
-class MotionRange final : public morphodev::DevelopmentStrategy {
+class MotionRange final : public morphodev::LinearDevelopment {
  public:
   explicit MotionRange(const nlohmann::json& params)
-      : parameter_(morphodev::read_parameter_name(params, "motion_range_scale")),
-        schedule_(morphodev::read_linear_schedule(params, {0.5, 1.0, 60})) {}
-
-  morphodev::MorphologyParameters at(const morphodev::DevelopmentClock& clock) const override {
-    return {{parameter_, schedule_.at(clock.generation)}};
-  }
-
- private:
-  std::string parameter_;
-  morphodev::LinearSchedule schedule_;
+      : LinearDevelopment(params, "motion_range_scale", {0.5, 1.0, 60}) {}
 };
 
 }  // namespace
