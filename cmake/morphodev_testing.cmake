@@ -13,6 +13,7 @@ function(morphodev_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE morphodev_catch_main morphodev::core ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
   target_compile_options(${name} PRIVATE ${MORPHODEV_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     MORPHODEV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,12 +5,6 @@
 
 namespace morphodev::testing {
 
-const PluginRegistry& build_plugins() {
-  static const PluginRegistry registry =
-      PluginRegistry::discover({std::filesystem::path(MORPHODEV_BINARY_DIR) / "plugins"});
-  return registry;
-}
-
 ExperimentConfig test_experiment(const std::string& file_name) {
   return load_experiment(
       std::filesystem::path(MORPHODEV_SOURCE_DIR) / "tests" / "experiment" / "data" / file_name,

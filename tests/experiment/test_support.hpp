@@ -5,11 +5,9 @@
 
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "plugin_test_support.hpp"
 
 namespace morphodev::testing {
-
-/// The plugins of this build.
-const PluginRegistry& build_plugins();
 
 /// An experiment from tests/experiment/data.
 ExperimentConfig test_experiment(const std::string& file_name);

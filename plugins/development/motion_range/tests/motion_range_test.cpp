@@ -6,6 +6,7 @@
 
 #include "morphodev/development.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 
@@ -18,34 +19,20 @@ using morphodev::PluginRegistry;
 constexpr const char* kName = "development.motion_range";
 
 const PluginRegistry& registry() {
-  static const PluginRegistry r = PluginRegistry::discover({MORPHODEV_BINARY_DIR "/plugins"});
-  return r;
+  return morphodev::testing::build_plugins();
 }
 
 nlohmann::json resolve(const nlohmann::json& params) {
-  return registry().resolve_parameters(PluginKind::kDevelopment, kName, params, "test.json",
-                                       "/development");
+  return morphodev::testing::resolve(PluginKind::kDevelopment, kName, params);
 }
 
 std::shared_ptr<DevelopmentStrategy> make(const nlohmann::json& params) {
-  return registry().create<DevelopmentStrategy>(kName, resolve(params));
+  return morphodev::testing::make<DevelopmentStrategy>(kName, params);
 }
 
-morphodev::MorphologyParameters at(const DevelopmentStrategy& s, int generation) {
-  DevelopmentClock clock;
-  clock.generation = generation;
-  clock.total_generations = 300;
-  return s.at(clock);
-}
+using morphodev::testing::at;
 
-bool mentions(const InputError& e, const std::string& pointer, const std::string& word) {
-  for (const morphodev::Problem& p : e.problems()) {
-    if (p.pointer.rfind(pointer, 0) == 0 && p.to_string().find(word) != std::string::npos) {
-      return true;
-    }
-  }
-  return false;
-}
+using morphodev::testing::mentions;
 
 }  // namespace
 

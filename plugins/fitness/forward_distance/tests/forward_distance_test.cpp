@@ -6,6 +6,7 @@
 
 #include "morphodev/fitness.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 
@@ -19,17 +20,15 @@ using morphodev::Vec3;
 constexpr const char* kName = "fitness.forward_distance";
 
 const PluginRegistry& registry() {
-  static const PluginRegistry r = PluginRegistry::discover({MORPHODEV_BINARY_DIR "/plugins"});
-  return r;
+  return morphodev::testing::build_plugins();
 }
 
 nlohmann::json resolve(const nlohmann::json& params) {
-  return registry().resolve_parameters(PluginKind::kFitness, kName, params, "test.json",
-                                       "/fitness");
+  return morphodev::testing::resolve(PluginKind::kFitness, kName, params);
 }
 
 std::shared_ptr<FitnessFunction> make(const nlohmann::json& params) {
-  return registry().create<FitnessFunction>(kName, resolve(params));
+  return morphodev::testing::make<FitnessFunction>(kName, params);
 }
 
 /// Two bodies; the fitness tracks a point 0.15 m ahead of body 1's centre.
