@@ -9,6 +9,7 @@
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/io/atomic_file.hpp"
+#include "morphodev/io/number_text.hpp"
 
 namespace morphodev::cli {
 
@@ -38,12 +39,6 @@ struct Task {
   MorphologyParameters morphology;
   double fitness = 0.0;
 };
-
-std::string format_number(double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.17g", value);
-  return text;
-}
 
 int robustness(const RobustnessArguments& arguments) {
   const PluginRegistry& plugins = PluginRegistry::instance();
@@ -123,8 +118,8 @@ int robustness(const RobustnessArguments& arguments) {
     if (task.perturbation == "none") reference = task.fitness;
     const double normalised = reference != 0.0 ? task.fitness / reference : 0.0;
     csv << task.condition << ',' << task.run << ',' << task.perturbation << ','
-        << format_number(task.amount) << ',' << format_number(task.fitness) << ','
-        << format_number(normalised) << '\n';
+        << format_double(task.amount) << ',' << format_double(task.fitness) << ','
+        << format_double(normalised) << '\n';
   }
   const fs::path out = arguments.out.empty() ? folder / "robustness.csv" : fs::path(arguments.out);
   write_file_atomically(out, csv.str());

@@ -2,7 +2,8 @@
 
 #include <stdexcept>
 
-#include "csv_format.hpp"
+#include "morphodev/io/number_text.hpp"
+
 
 namespace morphodev {
 

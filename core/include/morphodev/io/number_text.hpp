@@ -1,5 +1,8 @@
 #pragma once
 
+/// @file
+/// Numbers as text for result files.
+
 #include <charconv>
 #include <string>
 
