@@ -10,9 +10,9 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include "csv_format.hpp"
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/io/atomic_file.hpp"
+#include "morphodev/io/number_text.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/neat/population.hpp"
 #include "morphodev/version.hpp"
@@ -99,6 +99,7 @@ nlohmann::json champion_json(const neat::Population& population, int run, std::u
 struct RunState {
   std::vector<std::string> rows;
   double wall_seconds = 0.0;
+  double final_best = 0.0;
 };
 
 RunSummary summary_of(const neat::Population& population, int run, std::uint64_t seed,
@@ -134,11 +135,12 @@ class RunRunner {
           neat::Population::restore(checkpoint.at("population")));
       state.rows = checkpoint.at("rows").get<std::vector<std::string>>();
       state.wall_seconds = checkpoint.at("wall_seconds").get<double>();
+      state.final_best = checkpoint.at("final_best").get<double>();
     } else {
       population = std::make_unique<neat::Population>(
           config_.neat, 2, static_cast<int>(config_.robot->resolve({}).controlled.size()), seed);
     }
-    double final_best = population->generation() > 0 ? last_best(state) : 0.0;
+    double final_best = state.final_best;
     const auto run_start = std::chrono::steady_clock::now();
     int evaluations_done = 0;
     int generations_done = 0;
@@ -201,13 +203,6 @@ class RunRunner {
   }
 
  private:
-  static double last_best(const RunState& state) {
-    if (state.rows.empty()) return 0.0;
-    const std::string& row = state.rows.back();
-    const size_t first = row.find(',');
-    return std::stod(row.substr(first + 1, row.find(',', first + 1) - first - 1));
-  }
-
   const ExperimentConfig& config_;
   const Evaluator& evaluator_;
   fs::path out_;
