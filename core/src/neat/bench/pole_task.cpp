@@ -4,6 +4,7 @@
 #include "morphodev/neat/benchmarks.hpp"
 #include "morphodev/neat/network.hpp"
 #include "morphodev/neat/population.hpp"
+#include "unsolved.hpp"
 
 namespace morphodev::neat::bench {
 namespace {
@@ -144,12 +145,7 @@ RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max
     }
     pop.epoch();
   }
-  result.evaluations = pop.evaluations();
-  result.generations = max_generations;
-  result.solution = pop.best_ever();
-  result.hidden = result.solution.num_hidden();
-  result.links = result.solution.num_links();
-  return result;
+  return unsolved(result, pop, max_generations);
 }
 
 }  // namespace morphodev::neat::bench

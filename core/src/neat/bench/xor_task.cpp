@@ -3,6 +3,7 @@
 #include "morphodev/neat/benchmarks.hpp"
 #include "morphodev/neat/network.hpp"
 #include "morphodev/neat/population.hpp"
+#include "unsolved.hpp"
 
 namespace morphodev::neat::bench {
 
@@ -44,12 +45,7 @@ RunResult run_xor(const NeatParameters& parameters, std::uint64_t seed, int max_
     if (result.solved) return result;
     pop.epoch();
   }
-  result.evaluations = pop.evaluations();
-  result.generations = max_generations;
-  result.solution = pop.best_ever();
-  result.hidden = result.solution.num_hidden();
-  result.links = result.solution.num_links();
-  return result;
+  return unsolved(result, pop, max_generations);
 }
 
 EpochTiming time_epochs(const NeatParameters& parameters, std::uint64_t seed, int generations) {
