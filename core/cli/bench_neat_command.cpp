@@ -34,7 +34,7 @@ struct BenchNeatOptions {
   bool json = false;
 };
 
-/// Paper figures (Stanley & Miikkulainen 2002), REFERENCE.md.
+/// Paper figures (Stanley & Miikkulainen 2002; docs/study.md#neat-benchmarks).
 struct Paper {
   double evaluations;
   const char* failures;

@@ -30,7 +30,7 @@ void require_same_results(const fs::path& a, const fs::path& b, int runs) {
 
 }  // namespace
 
-TEST_CASE("a run writes the results layout of DESIGN.md") {
+TEST_CASE("a run writes the results layout of docs/user-guide.md#results") {
   const ExperimentConfig config = test_experiment("tiny.json");
   const fs::path out = fresh_folder("layout");
   const ExperimentSummary summary = run_experiment(config, build_plugins(), quiet_options(out, 2));

@@ -80,7 +80,7 @@ inline RobotInstance slider_block(double lower, double upper, ServoInstance serv
   return r;
 }
 
-/// A hand-built quadruped after REFERENCE.md: torso 0.30 x 0.15 x 0.01 m (2 kg); per limb an
+/// A hand-built quadruped after the study (docs/study.md#robot): torso 0.30 x 0.15 x 0.01 m (2 kg); per limb an
 /// arm (yaw joint, axis z) sticking out sideways, a leg hanging down (joint about x) and a foot
 /// on a locked prismatic joint at `extension`; segments 5 x 2.5 x 0.5 cm, 0.25 kg. Standing,
 /// the torso centre is 0.100 m + extension above the ground; it starts `drop` higher.

@@ -9,7 +9,7 @@ from . import figures, genome_graph, stats, style, tables
 from .errors import InputError
 from .results import load_results, load_robustness
 
-#: The study's 13 conditions (REFERENCE.md), used to say which ones a partial suite lacks.
+#: The study's 13 conditions (docs/study.md#conditions), used to say which ones a partial suite lacks.
 STUDY_CONDITIONS = (["nodev"] + [f"growth_{n}" for n in range(20, 121, 20)]
                     + [f"mr_{n}" for n in range(20, 121, 20)])
 

@@ -7,7 +7,7 @@ from pathlib import Path
 from .errors import InputError
 from .results import read_json
 
-#: Controller output order of the study (REFERENCE.md), used when no robot file names them.
+#: Controller output order of the study (docs/study.md#controller), used when no robot file names them.
 STUDY_OUTPUTS = ["arm0", "leg0", "arm1", "leg1", "arm3", "leg3", "arm4", "leg4"]
 POSITIVE = "#1f5fa8"
 NEGATIVE = "#c0392b"

@@ -1,4 +1,4 @@
-"""Reads the results layout of a run (DESIGN.md "Results of a run"): experiments and suites."""
+"""Reads the results layout of a run (docs/user-guide.md "Results"): experiments and suites."""
 
 import json
 import re

@@ -21,7 +21,7 @@ def _amount(a):
 
 
 def comparison_markdown(table, baseline_label, alpha):
-    """The comparison table laid out like REFERENCE.md's, with a caption line."""
+    """The comparison table laid out like the paper's (docs/study.md#results), with a caption line."""
     lines = []
     if baseline_label:
         lines.append(f"Final-generation best fitness (distance travelled, m) per condition; "

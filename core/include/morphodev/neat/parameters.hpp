@@ -1,8 +1,8 @@
 #pragma once
 
 /// @file
-/// Every NEAT parameter, in snake_case, with the study's MultiNEAT values (REFERENCE.md,
-/// "Learning") as defaults. Set from an experiment's `neat` object; unknown keys are errors.
+/// Every NEAT parameter, in snake_case, with the study's MultiNEAT values (docs/study.md#learner)
+/// as defaults. Set from an experiment's `neat` object; unknown keys are errors.
 
 #include <string>
 
@@ -30,8 +30,8 @@ const char* activation_name(Activation activation);
 Activation activation_from_name(const std::string& name);
 
 /// Every NEAT parameter. Names follow MultiNEAT's (CamelCase -> snake_case, "Treshold" spelt
-/// "threshold"); defaults are the study's values (REFERENCE.md) or, where the study is silent,
-/// MultiNEAT's defaults.
+/// "threshold"); defaults are the study's values (docs/study.md#learner) or, where the study is
+/// silent, MultiNEAT's defaults.
 struct NeatParameters {
   // ---- population and speciation ----
   /// Individuals per generation.
