@@ -30,7 +30,7 @@ void add_robustness_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
 /// `morphodev compare EXPERIMENT --physics A,B ...` (compare_command.cpp)
 void add_compare_command(CLI::App& app, Action& action);
-/// `morphodev bench neat|physics ...`
+/// `morphodev bench neat|physics|study|fidelity ...`
 void add_bench_command(CLI::App& app, Action& action);
 
 /// Runs the analysis of a results folder (what `morphodev analyze DIR ARGS...` does); returns
@@ -41,5 +41,9 @@ int run_analysis(const std::filesystem::path& results, const std::vector<std::st
 void add_bench_neat_command(CLI::App& bench, Action& action);
 /// `morphodev bench physics ...`, under the bench subcommand.
 void add_bench_physics_command(CLI::App& bench, Action& action);
+/// `morphodev bench study ...`, under the bench subcommand.
+void add_bench_study_command(CLI::App& bench, Action& action);
+/// `morphodev bench fidelity ...`, under the bench subcommand.
+void add_bench_fidelity_command(CLI::App& bench, Action& action);
 
 }  // namespace morphodev::cli

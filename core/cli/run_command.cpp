@@ -19,6 +19,7 @@ struct RunArguments {
   int stop_after = 0;
   bool quiet = false;
   bool analyze = false;
+  bool no_reuse = false;
 };
 
 int run(const RunArguments& arguments) {
@@ -28,6 +29,7 @@ int run(const RunArguments& arguments) {
   if (arguments.only_run > 0) options.only_run = arguments.only_run;
   if (arguments.stop_after > 0) options.stop_after_generations = arguments.stop_after;
   options.progress = !arguments.quiet;
+  options.reuse_fitness = !arguments.no_reuse;
   options.coordinator = process_coordinator();
   const nlohmann::json document = read_json_file(arguments.file);
   std::vector<ExperimentSummary> summaries;
@@ -68,6 +70,9 @@ void add_run_command(CLI::App& app, Action& action) {
   command->add_flag("--resume", arguments->options.resume, "Continue from the checkpoints");
   command->add_flag("--force", arguments->options.force, "Overwrite an existing output folder");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
+  command->add_flag("--no-reuse", arguments->no_reuse,
+                    "Simulate every genome, even one whose phenotype the run evaluated on the "
+                    "same body before (results are identical)");
   command->add_flag("--analyze", arguments->analyze,
                     "Afterwards, write the statistics and figures (morphodev analyze)");
   command->callback([arguments, &action] { action = [arguments] { return run(*arguments); }; });

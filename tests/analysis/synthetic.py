@@ -46,11 +46,12 @@ def write_experiment(folder, name, finals, generations=30, development="developm
             morph = 0.075 if grow_until is None else 0.075 * min(g / grow_until, 1.0)
             rows.append([g, f"{best:.6f}", f"{mean:.6f}", f"{mean:.6f}", f"{mean * 0.9:.6f}",
                          f"{mean * 1.1:.6f}", 3, 50 * (g + 1), 11 + g // 10, 16 + g // 5,
-                         f"{morph:.6f}", 1.0, 0, 0.1])
+                         f"{morph:.6f}", 1.0, 0, 0 if g == 0 else 3, 0.1])
         _write_csv(folder / f"run-{run:02d}" / "generations.csv",
                    ["generation", "best", "mean", "median", "q25", "q75", "species",
                     "evaluations", "best_neurons", "best_links", parameter,
-                    "motion_range_scale", "failed_evaluations", "wall_s"], rows)
+                    "motion_range_scale", "failed_evaluations", "reused_evaluations", "wall_s"],
+                   rows)
         summary.append([run, 1000 + run, f"{final:.6f}", f"{final:.6f}", generations - 1])
         (folder / f"run-{run:02d}" / "champion.json").write_text(
             json.dumps({"fitness": final, "generation": generations - 1, "genome": genome()}),

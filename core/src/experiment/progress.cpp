@@ -42,6 +42,7 @@ void Progress::generation(const std::string& experiment, int run, int runs, int 
                           int generations, double best_so_far, double evaluations_per_second,
                           double seconds_left) {
   if (!enabled_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
   char line[256];
   std::snprintf(line, sizeof(line), "%s  run %d/%d  generation %d/%d  best %.4f  %.0f eval/s  %s left",
                 experiment.c_str(), run, runs, generation, generations, best_so_far,
@@ -61,6 +62,7 @@ void Progress::generation(const std::string& experiment, int run, int runs, int 
 void Progress::run_done(const std::string& experiment, int run, int runs, double final_best,
                         double best_ever) {
   if (!enabled_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
   clear_line();
   char line[256];
   std::snprintf(line, sizeof(line), "%s  run %d/%d done  final best %.4f  best ever %.4f",
@@ -70,6 +72,7 @@ void Progress::run_done(const std::string& experiment, int run, int runs, double
 
 void Progress::message(const std::string& text) {
   if (!enabled_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
   clear_line();
   std::cerr << text << '\n';
 }

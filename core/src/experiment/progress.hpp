@@ -1,12 +1,13 @@
 #pragma once
 
 #include <chrono>
+#include <mutex>
 #include <string>
 
 namespace morphodev {
 
 /// Progress of a long job on stderr: a live status line on a terminal, a plain log line now
-/// and then otherwise, nothing when disabled.
+/// and then otherwise, nothing when disabled. Safe to call from concurrent runs.
 class Progress {
  public:
   /// Detects whether stderr is a terminal.
@@ -28,6 +29,7 @@ class Progress {
   bool enabled_;
   bool terminal_;
   bool line_open_ = false;
+  std::mutex mutex_;
   std::chrono::steady_clock::time_point last_log_;
 };
 

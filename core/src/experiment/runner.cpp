@@ -4,13 +4,17 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
 #include <tbb/global_control.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/experiment/fitness_cache.hpp"
 #include "morphodev/io/atomic_file.hpp"
 #include "morphodev/io/number_text.hpp"
 #include "morphodev/io/json_file.hpp"
@@ -50,11 +54,12 @@ std::string generations_header(const RobotModel& robot) {
   for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
     header += "," + spec.name;
   }
-  return header + ",failed_evaluations,wall_s";
+  return header + ",failed_evaluations,reused_evaluations,wall_s";
 }
 
 std::string generation_row(const neat::GenerationStats& stats, const RobotModel& robot,
-                           const MorphologyParameters& morphology, int failed, double wall) {
+                           const MorphologyParameters& morphology, int failed, int reused,
+                           double wall) {
   std::ostringstream row;
   row << stats.generation << ',' << format_double(stats.best) << ','
       << format_double(stats.mean) << ',' << format_double(stats.median) << ','
@@ -66,7 +71,7 @@ std::string generation_row(const neat::GenerationStats& stats, const RobotModel&
   }
   char wall_text[32];
   std::snprintf(wall_text, sizeof(wall_text), "%.3f", wall);
-  row << ',' << failed << ',' << wall_text;
+  row << ',' << failed << ',' << reused << ',' << wall_text;
   return row.str();
 }
 
@@ -111,9 +116,9 @@ RunSummary summary_of(const neat::Population& population, int run, std::uint64_t
 class RunRunner {
  public:
   RunRunner(const ExperimentConfig& config, const Evaluator& evaluator, const fs::path& out,
-            Progress& progress, std::optional<int> stop_after)
+            Progress& progress, std::optional<int> stop_after, std::optional<std::uint64_t> cache)
       : config_(config), evaluator_(evaluator), out_(out), progress_(progress),
-        header_(generations_header(*config.robot)), stop_after_(stop_after) {}
+        header_(generations_header(*config.robot)), stop_after_(stop_after), cache_(cache) {}
 
   /// Runs (or resumes, or finds finished) one run; returns its summary, or nothing when it
   /// stopped early (stop_after).
@@ -124,6 +129,8 @@ class RunRunner {
     const fs::path checkpoint_file = folder / kCheckpointFile;
     RunState state;
     std::unique_ptr<neat::Population> population;
+    std::optional<FitnessCache> cache;
+    if (cache_) cache.emplace(*cache_);
     if (fs::exists(checkpoint_file)) {
       const nlohmann::json checkpoint = read_json_file(checkpoint_file);
       if (checkpoint.value("format", "") != kCheckpointFormat ||
@@ -136,6 +143,10 @@ class RunRunner {
       state.rows = checkpoint.at("rows").get<std::vector<std::string>>();
       state.wall_seconds = checkpoint.at("wall_seconds").get<double>();
       state.final_best = checkpoint.at("final_best").get<double>();
+      if (cache && checkpoint.contains("fitness_cache")) {
+        cache = FitnessCache::from_json(checkpoint["fitness_cache"], *cache_,
+                                        checkpoint_file.string(), "/fitness_cache");
+      }
     } else {
       population = std::make_unique<neat::Population>(
           config_.neat, 2, static_cast<int>(config_.robot->resolve({}).controlled.size()), seed);
@@ -152,10 +163,9 @@ class RunRunner {
       const MorphologyParameters morphology = evaluator_.morphology_at(generation);
       const RobotInstance robot = evaluator_.robot_for(morphology);
       const std::vector<neat::Genome>& genomes = population->genomes();
-      std::vector<EvaluationResult> results(genomes.size());
-      tbb::parallel_for(size_t{0}, genomes.size(), [&](size_t i) {
-        results[i] = evaluator_.evaluate(genomes[i], robot);
-      });
+      int reused = 0;
+      const std::vector<EvaluationResult> results = evaluate_generation(
+          evaluator_, genomes, morphology, robot, cache ? &*cache : nullptr, reused);
       int failed = 0;
       for (size_t i = 0; i < results.size(); ++i) {
         population->set_fitness(i, results[i].fitness);
@@ -169,7 +179,7 @@ class RunRunner {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                         generation_start)
                               .count();
-      state.rows.push_back(generation_row(stats, *config_.robot, morphology, failed, wall));
+      state.rows.push_back(generation_row(stats, *config_.robot, morphology, failed, reused, wall));
       state.wall_seconds += wall;
       write_generations_csv(folder / "generations.csv", header_, state.rows);
       if (generation == 0 || population->best_ever_generation() != best_before ||
@@ -187,6 +197,7 @@ class RunRunner {
                                 {"best_ever", population->best_ever_fitness()},
                                 {"generation_of_best_ever", population->best_ever_generation()},
                                 {"population", population->checkpoint()}};
+      if (cache) checkpoint["fitness_cache"] = cache->to_json();
       write_file_atomically(checkpoint_file, checkpoint.dump());
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
@@ -209,6 +220,7 @@ class RunRunner {
   Progress& progress_;
   std::string header_;
   std::optional<int> stop_after_;
+  std::optional<std::uint64_t> cache_;  // the evaluation context when reusing results
 };
 
 void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options) {
@@ -316,21 +328,48 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
                             static_cast<size_t>(threads));
   Evaluator evaluator(config, plugins);
   Progress progress(options.progress && rank == 0);
-  RunRunner runner(config, evaluator, out, progress, options.stop_after_generations);
+  std::optional<std::uint64_t> cache_context;
+  if (options.reuse_fitness) {
+    std::ifstream robot_file(config.robot_file, std::ios::binary);
+    const std::string robot_text((std::istreambuf_iterator<char>(robot_file)),
+                                 std::istreambuf_iterator<char>());
+    cache_context = evaluation_context_hash(resolved, robot_text);
+  }
+  RunRunner runner(config, evaluator, out, progress, options.stop_after_generations,
+                   cache_context);
 
   auto mine = [&](int run) {
     return (!options.only_run || run == *options.only_run) && (run - 1) % ranks == rank;
   };
   ExperimentSummary summary{config.name, out, {}};
   synchronised(options.coordinator, true, [&] {
+    std::vector<int> runs;
     for (int run = 1; run <= config.runs; ++run) {
-      if (!mine(run)) continue;
+      if (mine(run)) runs.push_back(run);
+    }
+    // Whole runs go to the threads, so no core waits at a run's per-generation barrier; a
+    // run's own evaluations are spread too, which keeps every core busy near the end.
+    std::mutex finished;
+    auto run_one = [&](int run) {
       const std::optional<RunSummary> result = runner.run(run, config.runs);
-      if (!result) continue;
+      if (!result) return;
+      const std::lock_guard<std::mutex> lock(finished);
       progress.run_done(config.name, run, config.runs, result->final_best, result->best_ever);
       summary.runs.push_back(*result);
       if (ranks == 1) write_summary_csv(out / "summary.csv", collect_finished(config, out, summary));
+    };
+    if (!options.concurrent_runs) {
+      for (int run : runs) run_one(run);
+    } else {
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, runs.size(), 1),
+          [&](const tbb::blocked_range<size_t>& range) {
+            for (size_t k = range.begin(); k != range.end(); ++k) run_one(runs[k]);
+          },
+          tbb::simple_partitioner());
     }
+    std::sort(summary.runs.begin(), summary.runs.end(),
+              [](const RunSummary& a, const RunSummary& b) { return a.run < b.run; });
   });
   if (rank == 0) {
     summary.runs = collect_finished(config, out, summary);

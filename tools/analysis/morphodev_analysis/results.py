@@ -15,7 +15,7 @@ GENERATION_COLUMNS = ["generation", "best"]
 #: generations.csv columns that are not morphology parameters.
 KNOWN_GENERATION_COLUMNS = {
     "generation", "best", "mean", "median", "q25", "q75", "species", "evaluations",
-    "best_neurons", "best_links", "failed_evaluations", "wall_s", "run",
+    "best_neurons", "best_links", "failed_evaluations", "reused_evaluations", "wall_s", "run",
 }
 _RUN_DIR = re.compile(r"run-(\d+)")
 

@@ -46,6 +46,12 @@ struct RunOptions {
   /// Stops every run cleanly after this many new generations, leaving its checkpoint to be
   /// resumed (for batch systems with wall-time limits).
   std::optional<int> stop_after_generations;
+  /// Reuses the result of an evaluation already made in the run (same phenotype, same
+  /// morphology) instead of simulating it again; results are identical either way.
+  bool reuse_fitness = true;
+  /// Runs several runs at once, one per free thread, each generation's evaluations spread too
+  /// (no core waits at a generation's end); false: one run after another. Same results.
+  bool concurrent_runs = true;
   /// Cooperating processes, or nullptr for a single process.
   RunCoordinator* coordinator = nullptr;
 };

@@ -1,0 +1,197 @@
+/// @file
+/// `morphodev bench study [--experiment FILE] [--generations N] [--runs R] [--threads T]`:
+/// runs R runs x N generations of a real paper condition with everything on (fitness reuse,
+/// whole runs scheduled on the threads), and from the measured rate predicts the wall time of
+/// the whole study (every experiment of the suite, runs x generations x population).
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "morphodev/errors.hpp"
+#include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/runner.hpp"
+#include "morphodev/plugin_registry.hpp"
+
+namespace morphodev::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchStudyOptions {
+  std::string experiment = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/nodev.json";
+  std::string suite = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/suite.json";
+  std::string params;  // JSON object overriding physics parameters
+  int generations = 10;
+  int runs = 0;     // 0: twice the threads
+  int threads = 0;  // 0: all cores
+  bool reuse = true;
+  bool concurrent_runs = true;
+  bool json = false;
+};
+
+/// Genomes and reused evaluations over every generations.csv under a results folder.
+void count_evaluations(const fs::path& out, long long& genomes, long long& reused) {
+  genomes = 0;
+  reused = 0;
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const fs::path file = entry.path() / "generations.csv";
+    if (!fs::exists(file)) continue;
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    long long previous = 0;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      size_t start = 0;
+      for (size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1) {
+        cells.push_back(line.substr(start, comma - start));
+      }
+      cells.push_back(line.substr(start));
+      const long long cumulative = std::stoll(cells.at(7));  // the evaluations column
+      genomes += cumulative - previous;
+      previous = cumulative;
+      reused += std::stoll(cells.at(cells.size() - 2));  // reused_evaluations
+    }
+  }
+}
+
+std::string hours(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f h", seconds / 3600.0);
+  return text;
+}
+
+int bench_study(const BenchStudyOptions& options) {
+  if (options.generations < 1) throw InputError("", "--generations", "at least 1");
+  if (options.runs < 0) throw InputError("", "--runs", "0 (twice the threads) or more");
+  if (options.threads < 0) throw InputError("", "--threads", "0 (all cores) or more");
+  const PluginRegistry& plugins = PluginRegistry::instance();
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ExperimentConfig config = load_experiment(options.experiment, plugins);
+  if (!options.params.empty()) {
+    const nlohmann::json overrides = nlohmann::json::parse(options.params, nullptr, false);
+    if (!overrides.is_object()) throw InputError("", "--params", "a JSON object");
+    nlohmann::json merged = config.physics.params;
+    merged.update(overrides);
+    config.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, config.physics.plugin,
+                                                       merged, "--params", "/physics");
+  }
+  config.generations = options.generations;
+  const SuiteConfig suite = load_suite(options.suite, plugins);
+  long long study_evaluations = 0;
+  for (const ExperimentConfig& e : suite.experiments) {
+    study_evaluations += static_cast<long long>(e.runs) * e.generations * e.neat.population_size;
+  }
+
+  RunOptions run_options;
+  run_options.out = fs::temp_directory_path() /
+                    ("morphodev-bench-study-" + std::to_string(getpid()));
+  run_options.force = true;
+  run_options.threads = threads;
+  run_options.runs = options.runs > 0 ? options.runs : 2 * threads;
+  run_options.progress = false;
+  run_options.reuse_fitness = options.reuse;
+  run_options.concurrent_runs = options.concurrent_runs;
+  const std::clock_t cpu0 = std::clock();
+  const auto start = std::chrono::steady_clock::now();
+  run_experiment(config, plugins, run_options);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  long long genomes = 0, reused = 0;
+  count_evaluations(run_options.out, genomes, reused);
+  fs::remove_all(run_options.out);
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 1) load[0] = -1;
+
+  const double per_second = genomes / wall;
+  const double cpu_ms_per_genome = 1000.0 * cpu / genomes;
+  const long long simulated = genomes - reused;
+  const double predicted_wall = study_evaluations / per_second;
+  const double predicted_idle = study_evaluations * cpu_ms_per_genome / 1000.0 / threads;
+  nlohmann::json report{{"experiment", config.name},
+                        {"physics", config.physics.plugin},
+                        {"physics_params", config.physics.params},
+                        {"runs", *run_options.runs},
+                        {"generations", options.generations},
+                        {"threads", threads},
+                        {"reuse", options.reuse},
+                        {"concurrent_runs", options.concurrent_runs},
+                        {"load_average", load[0]},
+                        {"genomes", genomes},
+                        {"simulated", simulated},
+                        {"reused", reused},
+                        {"reused_share", static_cast<double>(reused) / genomes},
+                        {"wall_s", wall},
+                        {"cpu_s", cpu},
+                        {"genomes_per_second", per_second},
+                        {"cpu_ms_per_genome", cpu_ms_per_genome},
+                        {"cpu_ms_per_simulation", simulated > 0 ? 1000.0 * cpu / simulated : 0.0},
+                        {"cpu_use", cpu / wall / threads},
+                        {"study_evaluations", study_evaluations},
+                        {"predicted_study_wall_s", predicted_wall},
+                        {"predicted_study_wall_s_idle", predicted_idle}};
+  if (options.json) {
+    std::cout << report.dump(2) << '\n';
+    return 0;
+  }
+  std::printf("bench study: %s (%s), %d runs x %d generations x %d genomes, %d threads, reuse %s, "
+              "%s, load average %.1f\n",
+              config.name.c_str(), config.physics.plugin.c_str(), *run_options.runs,
+              options.generations, config.neat.population_size, threads,
+              options.reuse ? "on" : "off",
+              options.concurrent_runs ? "runs in parallel" : "one run at a time", load[0]);
+  std::printf("genomes %lld, simulated %lld, reused %lld (%.1f %%)\n", genomes, simulated, reused,
+              100.0 * reused / genomes);
+  std::printf("wall %.2f s, cpu %.2f s (%.0f %% of %d threads), %.1f genomes/s\n", wall, cpu,
+              100.0 * cpu / wall / threads, threads, per_second);
+  std::printf("cpu ms per genome %.2f, per simulation %.2f\n", cpu_ms_per_genome,
+              simulated > 0 ? 1000.0 * cpu / simulated : 0.0);
+  std::printf("study (%s): %lld evaluations; predicted wall time at this rate %s; on %d idle "
+              "cores (cpu time / %d) %s\n",
+              suite.name.c_str(), study_evaluations, hours(predicted_wall).c_str(), threads, threads,
+              hours(predicted_idle).c_str());
+  std::printf("the reuse share of the first %d generations of one condition stands for the whole "
+              "study; growth conditions reuse nothing while their body changes\n",
+              options.generations);
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_study_command(CLI::App& bench, Action& action) {
+  auto options = std::make_shared<BenchStudyOptions>();
+  CLI::App* command = bench.add_subcommand(
+      "study", "Genomes per second of a paper condition with everything on; predicts the study");
+  command->add_option("--experiment", options->experiment, "The condition to run")
+      ->capture_default_str();
+  command->add_option("--suite", options->suite, "The study whose time is predicted")
+      ->capture_default_str();
+  command->add_option("--params", options->params,
+                      "JSON object overriding the physics parameters");
+  command->add_option("--generations", options->generations, "Generations per run")
+      ->capture_default_str();
+  command->add_option("--runs", options->runs, "Runs (0: twice the threads)")
+      ->capture_default_str();
+  command->add_option("--threads", options->threads, "Threads (0: all cores)")
+      ->capture_default_str();
+  command->add_flag("!--no-reuse", options->reuse, "Simulate every genome");
+  command->add_flag("!--one-run-at-a-time", options->concurrent_runs,
+                    "Run the runs one after another, each generation spread on the threads");
+  command->add_flag("--json", options->json, "Print one JSON object");
+  command->callback([options, &action] { action = [options] { return bench_study(*options); }; });
+}
+
+}  // namespace morphodev::cli
