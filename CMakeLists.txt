@@ -3,6 +3,7 @@ project(morphodev VERSION 0.1.0 LANGUAGES CXX)
 
 option(MORPHODEV_BUILD_TESTS "Build the Catch2 tests" ON)
 option(MORPHODEV_WITH_SIMBODY "Build the Simbody physics plugin" ON)
+option(MORPHODEV_WITH_MUJOCO "Build the MuJoCo physics plugin" ON)
 option(MORPHODEV_WITH_MPI "Build MPI support into the morphodev executable" ON)
 
 set(CMAKE_CXX_STANDARD 17)

@@ -25,3 +25,4 @@ endfunction()
 
 morphodev_add_physics_conformance(physics.ode morphodev_plugin_physics_ode)
 morphodev_add_physics_conformance(physics.simbody morphodev_plugin_physics_simbody)
+morphodev_add_physics_conformance(physics.mujoco morphodev_plugin_physics_mujoco)

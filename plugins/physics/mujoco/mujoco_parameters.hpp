@@ -1,0 +1,42 @@
+#pragma once
+
+/// @file
+/// Parameters of the physics.mujoco plugin: the JSON Schema (the one statement of names, ranges
+/// and defaults) and the typed values read from parameters the registry has validated.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace morphodev::mujoco {
+
+/// JSON Schema (draft 7) of the plugin parameters; every property has a default.
+extern const char* const kParametersSchema;
+
+/// The plugin parameters, typed. No defaults here: they come from the schema.
+struct MujocoParameters {
+  /// Coulomb friction coefficient robot/ground.
+  double friction;
+  /// Servo velocity gain k_v (N m s/rad or N s/m).
+  double servo_velocity_gain;
+  /// Time constant of contact softness (MuJoCo solref), s.
+  double contact_timeconst;
+  /// Damping ratio of contact softness (MuJoCo solref).
+  double contact_dampratio;
+  /// Time constant of joint-limit softness (MuJoCo solreflimit), s.
+  double limit_timeconst;
+  /// Friction cone: "pyramidal" or "elliptic".
+  std::string cone;
+  /// Most iterations of MuJoCo's Newton constraint solver per step.
+  int solver_iterations;
+  /// Iterations of MuJoCo's no-slip post-solver (0: off).
+  int noslip_iterations;
+  /// Also collide robot bodies that no joint connects.
+  bool self_collision;
+};
+
+/// Reads parameters that PluginRegistry::resolve_parameters validated and completed.
+/// @throws nlohmann::json::exception when a key is missing or has the wrong type.
+MujocoParameters read_parameters(const nlohmann::json& resolved);
+
+}  // namespace morphodev::mujoco
