@@ -30,6 +30,8 @@ void add_robustness_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
 /// `morphodev compare EXPERIMENT --physics A,B ...` (compare_command.cpp)
 void add_compare_command(CLI::App& app, Action& action);
+/// `morphodev genome import FILE ...` (genome_command.cpp)
+void add_genome_command(CLI::App& app, Action& action);
 /// `morphodev bench neat|physics|study|fidelity ...`
 void add_bench_command(CLI::App& app, Action& action);
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::add_analyze_command(app, action);
   cli::add_bench_command(app, action);
   cli::add_compare_command(app, action);
+  cli::add_genome_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,10 +13,12 @@ foreach(module statistics figures partial_results bad_input replay network)
 endforeach()
 
 if(TARGET morphodev)
-  add_test(NAME analysis:cli
-           COMMAND ${MORPHODEV_ANALYSIS_PYTHON} -m unittest -v test_cli
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(analysis:cli PROPERTIES
-                       ENVIRONMENT "${analysis_env};MORPHODEV_EXE=$<TARGET_FILE:morphodev>"
-                       LABELS analysis TIMEOUT 600)
+  foreach(module cli genome_import)
+    add_test(NAME analysis:${module}
+             COMMAND ${MORPHODEV_ANALYSIS_PYTHON} -m unittest -v test_${module}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(analysis:${module} PROPERTIES
+                         ENVIRONMENT "${analysis_env};MORPHODEV_EXE=$<TARGET_FILE:morphodev>"
+                         LABELS analysis TIMEOUT 600)
+  endforeach()
 endif()
