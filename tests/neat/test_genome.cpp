@@ -101,6 +101,7 @@ TEST_CASE("genome: splitting the same link in two genomes reuses neuron id and i
 
 TEST_CASE("genome: add-neuron disables the split link and keeps the signal path") {
   Fixture f;
+  f.p.erase_split_link = false;
   Genome g = f.make();
   const auto before = g.links();
   REQUIRE(g.mutate_add_neuron(f.p, f.db, f.rng));
@@ -248,6 +249,7 @@ TEST_CASE("genome: averaging crossover averages the weights of matching genes") 
 TEST_CASE("genome: compatibility distance counts excess, disjoint, weight and bias terms") {
   Fixture f;
   f.p.normalize_genome_size = false;
+  f.p.erase_split_link = false;
   Genome a = f.make();
   REQUIRE(a.distance(a, f.p) == 0.0);
   Genome b = a;

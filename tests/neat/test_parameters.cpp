@@ -39,7 +39,7 @@ TEST_CASE("parameters: defaults are the study's MultiNEAT values") {
   CHECK(p.multipoint_crossover_rate == 0.5);
   CHECK(p.interspecies_crossover_rate == 0.001);
   CHECK(p.overall_mutation_rate == 0.1);
-  CHECK_FALSE(p.roulette_wheel_selection);
+  CHECK(p.parent_selection == morphodev::neat::ParentSelection::uniform);
   CHECK(p.elite_fraction == 0.02);
   CHECK(p.recurrent_prob == 0.1);
   CHECK(p.recurrent_loop_prob == 0.01);
@@ -66,7 +66,7 @@ TEST_CASE("parameters: an empty object gives the defaults and to_json round-trip
   NeatParameters p;
   p.population_size = 77;
   p.compat_threshold = 0.1 + 0.2;  // not exactly representable in decimal
-  p.roulette_wheel_selection = true;
+  p.parent_selection = morphodev::neat::ParentSelection::roulette;
   p.hidden_activation = morphodev::neat::Activation::tanh;
   const auto text = p.to_json().dump();
   const NeatParameters q = NeatParameters::from_json(nlohmann::json::parse(text), "f", "");
@@ -85,6 +85,8 @@ TEST_CASE("parameters: wrong types are errors") {
   REQUIRE(problem_pointer({{"dynamic_compatibility", 1}}) == "/neat/dynamic_compatibility");
   REQUIRE(problem_pointer({{"crossover_rate", "0.5"}}) == "/neat/crossover_rate");
   REQUIRE(problem_pointer({{"hidden_activation", "sigmoid"}}) == "/neat/hidden_activation");
+  REQUIRE(problem_pointer({{"parent_selection", "best"}}) == "/neat/parent_selection");
+  REQUIRE(problem_pointer({{"stagnant_species", true}}) == "/neat/stagnant_species");
   REQUIRE_THROWS_AS(NeatParameters::from_json(nlohmann::json::array(), "f", "/neat"), InputError);
 }
 

@@ -194,7 +194,7 @@ TEST_CASE("population: a damaged checkpoint is an InputError") {
 
 TEST_CASE("population: roulette selection and no innovations-forever also run") {
   NeatParameters p = small();
-  p.roulette_wheel_selection = true;
+  p.parent_selection = ParentSelection::roulette;
   p.innovations_forever = false;
   Population pop(p, 3, 1, 12);
   for (int g = 0; g < 6; ++g) {
@@ -207,6 +207,7 @@ TEST_CASE("population: roulette selection and no innovations-forever also run") 
 TEST_CASE("population: stagnant species get no offspring after species_dropoff_age") {
   NeatParameters p = small();
   p.species_dropoff_age = 0;  // any generation without improvement is too many
+  p.stagnant_species = StagnantSpecies::drop;
   p.compat_threshold = 0.5;   // several species
   p.dynamic_compatibility = false;
   Population pop(p, 3, 1, 6);
@@ -227,6 +228,7 @@ TEST_CASE("population: stagnant species get no offspring after species_dropoff_a
 
 TEST_CASE("population: kill-worst removes the worst old species") {
   NeatParameters p = small();
+  p.kill_worst_species = true;
   p.kill_worst_species_each = 1;
   p.kill_worst_age = 0;
   p.compat_threshold = 0.5;

@@ -54,7 +54,7 @@ EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
   std::unique_ptr<Simulation> simulation = physics.create(robot, settings);
   std::shared_ptr<FitnessFunction> fitness =
       plugins_->create<FitnessFunction>(config_.fitness.plugin, config_.fitness.params);
-  neat::Network network(genome);
+  neat::Network network(genome, config_.neat.neuron_bias_in_activation);
   const size_t outputs = robot.controlled.size();
   if (network.num_outputs() != outputs || network.num_inputs() != 2) {
     throw std::invalid_argument("the genome has " + std::to_string(network.num_inputs()) +

@@ -72,9 +72,14 @@ bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& inno
     if (!old.enabled) continue;
     if (old.from == old.to && !p.split_looped_recurrent) continue;
     if (old.recurrent && old.from != old.to && !p.split_recurrent) continue;
+    if (!p.split_bias_links && find_neuron(old.from)->type == NeuronType::bias) continue;
     const int id = innovations.split_neuron(old.from, old.to,
                                             [this](int n) { return find_neuron(n) != nullptr; });
-    links_[index].enabled = false;
+    if (p.erase_split_link) {
+      links_.erase(links_.begin() + static_cast<std::ptrdiff_t>(index));
+    } else {
+      links_[index].enabled = false;
+    }
     NeuronGene n;
     n.id = id;
     n.type = NeuronType::hidden;
@@ -146,8 +151,22 @@ bool Genome::mutate_remove_simple_neuron(InnovationDatabase& innovations, Rng& r
 bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
   if (links_.empty()) return false;
   const bool severe = rng.chance(p.mutate_weights_severe_prob);
-  auto change = [&](LinkGene& l) {
-    if (severe) {
+  // MultiNEAT 2018's severe branch computes new weights but stores none.
+  if (severe && p.severe_weight_mutation == SevereWeightMutation::noop) return true;
+  // Links from index `newest` on (by innovation) are the newest fraction, initial links excluded.
+  const std::size_t initial = static_cast<std::size_t>(num_inputs() * num_outputs());
+  std::size_t newest = links_.size();
+  if (p.weight_replace_newest_fraction > 0.0 && links_.size() > initial) {
+    const double kept = (1.0 - p.weight_replace_newest_fraction) * links_.size();
+    newest = std::max(initial, static_cast<std::size_t>(kept + 1e-9));
+  }
+  auto replace = [&](std::size_t i) {
+    if (severe || i >= newest) return true;
+    return p.weight_replacement_rate > 0.0 && rng.chance(p.weight_replacement_rate);
+  };
+  auto change = [&](std::size_t i) {
+    LinkGene& l = links_[i];
+    if (replace(i)) {
       l.weight = rng.uniform(-p.weight_replacement_max_power, p.weight_replacement_max_power);
     } else {
       l.weight += rng.uniform(-p.weight_mutation_max_power, p.weight_mutation_max_power);
@@ -155,13 +174,13 @@ bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
     l.weight = clamp(l.weight, -p.max_weight, p.max_weight);
   };
   bool any = false;
-  for (LinkGene& l : links_) {
+  for (std::size_t i = 0; i < links_.size(); ++i) {
     if (rng.chance(p.weight_mutation_rate)) {
-      change(l);
+      change(i);
       any = true;
     }
   }
-  if (!any) change(links_[rng.below(links_.size())]);
+  if (!any) change(rng.below(links_.size()));
   return true;
 }
 

@@ -26,7 +26,7 @@ double apply(Activation f, double slope, double x) {
 
 }  // namespace
 
-Network::Network(const Genome& genome) {
+Network::Network(const Genome& genome, bool neuron_bias) {
   const auto& neurons = genome.neurons();
   for (const NeuronGene& n : neurons) {
     if (n.type == NeuronType::input || n.type == NeuronType::bias) ++num_inputs_;
@@ -50,7 +50,7 @@ Network::Network(const Genome& genome) {
         is_output != (t == NeuronType::output)) {
       throw std::invalid_argument("Network: neurons must be inputs, outputs, hidden in id order");
     }
-    bias_[i] = neurons[i].bias;
+    bias_[i] = neuron_bias ? neurons[i].bias : 0.0;
     function_[i] = neurons[i].activation;
     slope_[i] = neurons[i].slope;
   }

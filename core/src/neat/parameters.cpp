@@ -4,6 +4,7 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "morphodev/errors.hpp"
@@ -13,20 +14,52 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Activations {
-  Activation value;
+/// One value of an enumerated parameter and its JSON name.
+template <class E>
+struct Choice {
+  E value;
   const char* name;
 };
-constexpr Activations kActivations[] = {
+constexpr Choice<Activation> kActivations[] = {
     {Activation::unsigned_sigmoid, "unsigned_sigmoid"},
     {Activation::signed_sigmoid, "signed_sigmoid"},
     {Activation::tanh, "tanh"},
     {Activation::linear, "linear"},
     {Activation::relu, "relu"},
 };
+constexpr Choice<ParentSelection> kParentSelections[] = {
+    {ParentSelection::uniform, "uniform"},
+    {ParentSelection::tournament, "tournament"},
+    {ParentSelection::roulette, "roulette"},
+};
+constexpr Choice<NonpositiveFitness> kNonpositiveFitness[] = {
+    {NonpositiveFitness::floor, "floor"},
+    {NonpositiveFitness::shift, "shift"},
+};
+constexpr Choice<StagnantSpecies> kStagnantSpecies[] = {
+    {StagnantSpecies::penalize, "penalize"},
+    {StagnantSpecies::drop, "drop"},
+};
+constexpr Choice<SevereWeightMutation> kSevereWeightMutations[] = {
+    {SevereWeightMutation::noop, "noop"},
+    {SevereWeightMutation::replace, "replace"},
+};
+const auto& choices(Activation) { return kActivations; }
+const auto& choices(ParentSelection) { return kParentSelections; }
+const auto& choices(NonpositiveFitness) { return kNonpositiveFitness; }
+const auto& choices(StagnantSpecies) { return kStagnantSpecies; }
+const auto& choices(SevereWeightMutation) { return kSevereWeightMutations; }
+
+template <class E>
+const char* choice_name(E value) {
+  for (const auto& c : choices(value)) {
+    if (c.value == value) return c.name;
+  }
+  return "?";
+}
 
 /// Calls visitor(name, member, min, max) once per parameter, in declaration order. Ints and
-/// doubles carry their closed range; bools and activations carry none.
+/// doubles carry their closed range; bools and enumerations carry none.
 template <class P, class V>
 void for_each_field(P& p, V&& v) {
   v("population_size", p.population_size, 1, 1000000);
@@ -47,9 +80,11 @@ void for_each_field(P& p, V&& v) {
   v("young_age_threshold", p.young_age_threshold, 0, 1000000);
   v("young_age_fitness_boost", p.young_age_fitness_boost, 0.0, kInf);
   v("species_dropoff_age", p.species_dropoff_age, 0, 1000000);
+  v("stagnant_species", p.stagnant_species);
   v("stagnation_delta", p.stagnation_delta, 0.0, kInf);
   v("old_age_threshold", p.old_age_threshold, 0, 1000000);
   v("old_age_penalty", p.old_age_penalty, 0.0, kInf);
+  v("kill_worst_species", p.kill_worst_species);
   v("kill_worst_species_each", p.kill_worst_species_each, 0, 1000000);
   v("kill_worst_age", p.kill_worst_age, 0, 1000000);
   v("survival_rate", p.survival_rate, 0.0, 1.0);
@@ -57,7 +92,8 @@ void for_each_field(P& p, V&& v) {
   v("multipoint_crossover_rate", p.multipoint_crossover_rate, 0.0, 1.0);
   v("interspecies_crossover_rate", p.interspecies_crossover_rate, 0.0, 1.0);
   v("overall_mutation_rate", p.overall_mutation_rate, 0.0, 1.0);
-  v("roulette_wheel_selection", p.roulette_wheel_selection);
+  v("parent_selection", p.parent_selection);
+  v("nonpositive_fitness", p.nonpositive_fitness);
   v("tournament_size", p.tournament_size, 1, 1000000);
   v("elite_fraction", p.elite_fraction, 0.0, 1.0);
   v("disabled_gene_inherit_prob", p.disabled_gene_inherit_prob, 0.0, 1.0);
@@ -65,6 +101,8 @@ void for_each_field(P& p, V&& v) {
   v("mutate_add_link_from_bias_prob", p.mutate_add_link_from_bias_prob, 0.0, 1.0);
   v("mutate_rem_link_prob", p.mutate_rem_link_prob, 0.0, kInf);
   v("mutate_add_neuron_prob", p.mutate_add_neuron_prob, 0.0, kInf);
+  v("split_bias_links", p.split_bias_links);
+  v("erase_split_link", p.erase_split_link);
   v("mutate_rem_simple_neuron_prob", p.mutate_rem_simple_neuron_prob, 0.0, kInf);
   v("recurrent_prob", p.recurrent_prob, 0.0, 1.0);
   v("recurrent_loop_prob", p.recurrent_loop_prob, 0.0, 1.0);
@@ -74,7 +112,10 @@ void for_each_field(P& p, V&& v) {
   v("split_looped_recurrent", p.split_looped_recurrent);
   v("mutate_weights_prob", p.mutate_weights_prob, 0.0, kInf);
   v("mutate_weights_severe_prob", p.mutate_weights_severe_prob, 0.0, 1.0);
+  v("severe_weight_mutation", p.severe_weight_mutation);
   v("weight_mutation_rate", p.weight_mutation_rate, 0.0, 1.0);
+  v("weight_replacement_rate", p.weight_replacement_rate, 0.0, 1.0);
+  v("weight_replace_newest_fraction", p.weight_replace_newest_fraction, 0.0, 1.0);
   v("weight_mutation_max_power", p.weight_mutation_max_power, 0.0, kInf);
   v("weight_replacement_max_power", p.weight_replacement_max_power, 0.0, kInf);
   v("max_weight", p.max_weight, 0.0, kInf);
@@ -88,6 +129,7 @@ void for_each_field(P& p, V&& v) {
   v("hidden_activation", p.hidden_activation);
   v("output_activation", p.output_activation);
   v("activation_slope", p.activation_slope, -kInf, kInf);
+  v("neuron_bias_in_activation", p.neuron_bias_in_activation);
 }
 
 std::string range_text(double lo, double hi) {
@@ -141,17 +183,22 @@ struct Reader {
     if (!j->is_boolean()) return fail(name, "expected true or false");
     value = j->get<bool>();
   }
-  void operator()(const char* name, Activation& value) {
+  template <class E>
+  std::enable_if_t<std::is_enum<E>::value> operator()(const char* name, E& value) {
     const nlohmann::json* j = find(name);
     if (!j) return;
     std::string names;
-    for (const auto& a : kActivations) names += (names.empty() ? "" : ", ") + std::string(a.name);
-    if (!j->is_string()) return fail(name, "expected one of " + names);
-    try {
-      value = activation_from_name(j->get<std::string>());
-    } catch (const std::invalid_argument&) {
-      fail(name, "expected one of " + names + ", got " + j->dump());
+    for (const auto& c : choices(value)) names += (names.empty() ? "" : ", ") + std::string(c.name);
+    if (j->is_string()) {
+      for (const auto& c : choices(value)) {
+        if (j->get<std::string>() == c.name) {
+          value = c.value;
+          return;
+        }
+      }
+      return fail(name, "expected one of " + names + ", got " + j->dump());
     }
+    fail(name, "expected one of " + names);
   }
 };
 
@@ -159,9 +206,12 @@ struct Writer {
   nlohmann::json& out;
   template <class T, class... Range>
   void operator()(const char* name, const T& value, Range...) {
-    out[name] = value;
+    if constexpr (std::is_enum<T>::value) {
+      out[name] = choice_name(value);
+    } else {
+      out[name] = value;
+    }
   }
-  void operator()(const char* name, const Activation& value) { out[name] = activation_name(value); }
 };
 
 void check_cross_fields(const NeatParameters& p, const std::string& file, const std::string& base,
@@ -191,6 +241,7 @@ const char* activation_name(Activation activation) {
   }
   throw std::invalid_argument("unknown activation");
 }
+
 
 Activation activation_from_name(const std::string& name) {
   for (const auto& a : kActivations) {

@@ -86,15 +86,19 @@ void Population::speciate() {
                  species_.end());
 }
 
-std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible) const {
+std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
+                                             const std::vector<bool>& stagnant) const {
   // Explicit fitness sharing: each individual counts fitness / species size (with the age
-  // modifiers). Sharing needs non-negative values, so a negative minimum shifts everything.
+  // modifiers). Sharing needs positive values: MultiNEAT counts a fitness <= 0 as 1e-4; the
+  // "shift" mode shifts everything by a negative minimum instead.
+  const bool floor = parameters_.nonpositive_fitness == NonpositiveFitness::floor;
   double lowest = std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < species_.size(); ++s) {
     if (!eligible[s]) continue;
     for (std::size_t m : species_[s].members) lowest = std::min(lowest, fitness_[m]);
   }
-  const double shift = lowest < 0.0 ? -lowest : 0.0;
+  const double shift = !floor && lowest < 0.0 ? -lowest : 0.0;
+  auto value = [&](double f) { return floor ? (f <= 0.0 ? 1e-4 : f) : f + shift; };
   std::vector<double> share(species_.size(), 0.0);
   double total = 0.0;
   for (std::size_t s = 0; s < species_.size(); ++s) {
@@ -103,8 +107,9 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible)
     double modifier = 1.0;
     if (sp.age < parameters_.young_age_threshold) modifier *= parameters_.young_age_fitness_boost;
     if (sp.age > parameters_.old_age_threshold) modifier *= parameters_.old_age_penalty;
+    if (stagnant[s]) modifier *= 1e-7;  // MultiNEAT's penalty for a stagnant species
     double sum = 0.0;
-    for (std::size_t m : sp.members) sum += (fitness_[m] + shift) * modifier;
+    for (std::size_t m : sp.members) sum += value(fitness_[m]) * modifier;
     share[s] = sum / static_cast<double>(sp.members.size());
     total += share[s];
   }
@@ -144,19 +149,37 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible)
   return counts;
 }
 
+std::size_t Population::parent_pool(std::size_t size) const {
+  const double survival = parameters_.survival_rate;
+  if (parameters_.parent_selection == ParentSelection::uniform) {
+    // MultiNEAT 2018: a random index in [0, floor(survival * n)], at most n - 1; a species of
+    // two chooses between both.
+    if (size <= 2) return size;
+    const auto top = static_cast<std::size_t>(survival * static_cast<double>(size) + 1e-9);
+    return std::min(top, size - 1) + 1;
+  }
+  return std::min(size, std::max<std::size_t>(1, fraction_of(survival, size)));
+}
+
 std::size_t Population::select(const Species& s, std::size_t pool) {
   // Members are sorted best first; parents come from the first `pool` of them.
-  if (parameters_.roulette_wheel_selection) {
-    const double lowest = fitness_[s.members[pool - 1]];
-    double total = 0.0;
-    for (std::size_t k = 0; k < pool; ++k) total += fitness_[s.members[k]] - lowest;
-    if (!(total > 0.0)) return s.members[rng_.below(pool)];
-    double r = rng_.uniform() * total;
-    for (std::size_t k = 0; k < pool; ++k) {
-      r -= fitness_[s.members[k]] - lowest;
-      if (r < 0.0) return s.members[k];
+  switch (parameters_.parent_selection) {
+    case ParentSelection::uniform:
+      return s.members[rng_.below(pool)];
+    case ParentSelection::roulette: {
+      const double lowest = fitness_[s.members[pool - 1]];
+      double total = 0.0;
+      for (std::size_t k = 0; k < pool; ++k) total += fitness_[s.members[k]] - lowest;
+      if (!(total > 0.0)) return s.members[rng_.below(pool)];
+      double r = rng_.uniform() * total;
+      for (std::size_t k = 0; k < pool; ++k) {
+        r -= fitness_[s.members[k]] - lowest;
+        if (r < 0.0) return s.members[k];
+      }
+      return s.members[0];
     }
-    return s.members[0];
+    case ParentSelection::tournament:
+      break;
   }
   std::size_t best = rng_.below(pool);
   for (int t = 1; t < parameters_.tournament_size; ++t) best = std::min(best, rng_.below(pool));
@@ -173,7 +196,7 @@ Genome Population::reproduce_one(std::size_t species_index, std::size_t pool) {
       std::size_t other = rng_.below(species_.size() - 1);
       if (other >= species_index) ++other;
       const Species& o = species_[other];
-      dad = select(o, std::max<std::size_t>(1, fraction_of(p.survival_rate, o.members.size())));
+      dad = select(o, parent_pool(o.members.size()));
     } else if (pool >= 2) {
       for (int attempt = 0; attempt < 8 && dad == mom; ++attempt) dad = select(s, pool);
     }
@@ -249,12 +272,17 @@ GenerationStats Population::epoch() {
     }
   }
   std::vector<bool> eligible(species_.size(), true);
+  std::vector<bool> stagnant(species_.size(), false);
   for (std::size_t s = 0; s < species_.size(); ++s) {
     if (s != best_species && species_[s].gens_no_improvement > p.species_dropoff_age) {
-      eligible[s] = false;
+      if (p.stagnant_species == StagnantSpecies::drop) {
+        eligible[s] = false;
+      } else {
+        stagnant[s] = true;
+      }
     }
   }
-  if (p.kill_worst_species_each > 0 && generation_ > 0 &&
+  if (p.kill_worst_species && p.kill_worst_species_each > 0 && generation_ > 0 &&
       generation_ % p.kill_worst_species_each == 0) {
     std::size_t worst = species_.size();
     for (std::size_t s = 0; s < species_.size(); ++s) {
@@ -266,7 +294,7 @@ GenerationStats Population::epoch() {
     }
     if (worst < species_.size()) eligible[worst] = false;
   }
-  const std::vector<int> counts = offspring_counts(eligible);
+  const std::vector<int> counts = offspring_counts(eligible, stagnant);
 
   // Reproduction, species by species, in id order.
   if (!p.innovations_forever) innovations_.clear();
@@ -277,8 +305,7 @@ GenerationStats Population::epoch() {
     const std::size_t count = static_cast<std::size_t>(counts[s]);
     if (count == 0) continue;
     const std::size_t size = sp.members.size();
-    const std::size_t pool =
-        std::min(size, std::max<std::size_t>(1, fraction_of(p.survival_rate, size)));
+    const std::size_t pool = parent_pool(size);
     const std::size_t elites =
         std::min({count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
     for (std::size_t k = 0; k < count; ++k) {

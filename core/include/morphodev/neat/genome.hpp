@@ -106,14 +106,17 @@ class Genome {
   bool mutate_add_link(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng);
   /// Deletes one random enabled link, then any hidden neuron left without links.
   bool mutate_remove_link(Rng& rng);
-  /// Splits a random enabled link a->b: disables it, adds neuron n, links a->n (weight 1) and
-  /// n->b (the old weight).
+  /// Splits a random enabled link a->b (not from the bias unless split_bias_links): erases it
+  /// (erase_split_link) or disables it, adds neuron n, links a->n (weight 1) and n->b (the old
+  /// weight).
   bool mutate_add_neuron(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng);
   /// Removes a hidden neuron with exactly one incoming and one outgoing link, joining its ends
   /// (re-enabling the link between them if it exists, else adding it with the outgoing weight).
   bool mutate_remove_simple_neuron(InnovationDatabase& innovations, Rng& rng);
-  /// Perturbs (or, with mutate_weights_severe_prob, replaces) each link weight with
-  /// weight_mutation_rate, at least one; clamps to +-max_weight.
+  /// Touches each link with weight_mutation_rate (at least one): replaces its weight when it is
+  /// among the newest weight_replace_newest_fraction or with weight_replacement_rate, else
+  /// perturbs it. With mutate_weights_severe_prob the mutation is severe: every touched link is
+  /// replaced, or nothing changes (severe_weight_mutation). Clamps to +-max_weight.
   bool mutate_weights(const NeatParameters& p, Rng& rng);
   /// Perturbs each hidden/output bias with bias_mutation_rate, at least one; clamps to the range.
   bool mutate_biases(const NeatParameters& p, Rng& rng);

@@ -16,16 +16,17 @@ namespace morphodev::neat {
 class Network {
  public:
   /// Builds the network of `genome` (disabled links left out). Neuron order: the genome's
-  /// (inputs, then outputs, then hidden). @throws std::invalid_argument on a genome without
+  /// (inputs, then outputs, then hidden). Without `neuron_bias` the neurons' bias genes are
+  /// ignored, as by MultiNEAT's Activate(). @throws std::invalid_argument on a genome without
   /// inputs or outputs.
-  explicit Network(const Genome& genome);
+  explicit Network(const Genome& genome, bool neuron_bias = true);
   /// Sets every activation to 0.
   void flush();
   /// Sets the input activations; n must equal num_inputs() (the bias input included: pass 1.0
   /// for it). @throws std::invalid_argument on a wrong n.
   void set_inputs(const double* values, std::size_t n);
   /// One synchronous step: every link reads the previous activations, then every non-input
-  /// neuron becomes activation(sum of weighted inputs + bias).
+  /// neuron becomes activation(sum of weighted inputs + bias, the bias 0 without neuron_bias).
   void activate();
   /// Feed-forward use: activate() until no activation changes (a fixed point; for an acyclic
   /// network after depth + 1 steps) or max_steps steps (0: 2 x neurons + 2). Returns the steps.

@@ -29,9 +29,44 @@ const char* activation_name(Activation activation);
 /// The activation called `name`; throws std::invalid_argument for an unknown name.
 Activation activation_from_name(const std::string& name);
 
+/// How a parent is chosen within its species (members sorted best first).
+enum class ParentSelection {
+  /// MultiNEAT 2018: uniform among the best floor(survival_rate * n) + 1 (a species of 2: both).
+  uniform,
+  /// Best of tournament_size draws (with replacement) among the best ceil(survival_rate * n).
+  tournament,
+  /// Fitness-proportional (minus the pool's lowest) among the best ceil(survival_rate * n).
+  roulette,
+};
+
+/// How fitness values <= 0 enter the offspring allocation.
+enum class NonpositiveFitness {
+  /// MultiNEAT: a fitness <= 0 counts as 1e-4.
+  floor,
+  /// Every fitness is shifted by the population's minimum when that is negative.
+  shift,
+};
+
+/// What happens to a species that has not improved for more than species_dropoff_age
+/// generations and does not hold the generation's best genome.
+enum class StagnantSpecies {
+  /// MultiNEAT: its shared fitness is multiplied by 1e-7 (so it rarely gets offspring).
+  penalize,
+  /// It gets no offspring.
+  drop,
+};
+
+/// What the "severe" branch of the weight mutation does.
+enum class SevereWeightMutation {
+  /// MultiNEAT 2018: it computes new weights and stores none (the child is a clone).
+  noop,
+  /// Every touched link gets a new random weight.
+  replace,
+};
+
 /// Every NEAT parameter. Names follow MultiNEAT's (CamelCase -> snake_case, "Treshold" spelt
-/// "threshold"); defaults are the study's values (docs/study.md#learner) or, where the study is
-/// silent, MultiNEAT's defaults.
+/// "threshold"); defaults are the study's values (docs/study.md#learner; its MultiNEAT behaviours
+/// in docs/neat.md) or, where the study is silent, MultiNEAT's defaults.
 struct NeatParameters {
   // ---- population and speciation ----
   /// Individuals per generation.
@@ -49,8 +84,8 @@ struct NeatParameters {
   double compat_threshold = 2.0;
   /// Step by which the dynamic threshold is raised or lowered.
   double compat_threshold_modifier = 0.1;
-  /// Lowest value the dynamic threshold may take.
-  double min_compat_threshold = 0.2;
+  /// Lowest value the dynamic threshold may take (MultiNEAT's default 0.1).
+  double min_compat_threshold = 0.1;
   /// Highest value the dynamic threshold may take.
   double max_compat_threshold = 1000.0;
   /// The dynamic threshold is changed every this many generations.
@@ -65,26 +100,31 @@ struct NeatParameters {
   double weight_diff_coeff = 2.0;
   /// Weight of the mean absolute bias difference of matching neurons.
   double bias_diff_coeff = 2.0;
-  /// Divide excess and disjoint counts by the larger genome's number of links (MultiNEAT's
-  /// NormalizeGenomeSize).
-  bool normalize_genome_size = false;
+  /// Divide excess and disjoint counts by the larger genome's number of link genes (MultiNEAT's
+  /// NormalizeGenomeSize, true by default there).
+  bool normalize_genome_size = true;
 
   // ---- species ageing ----
   /// Species younger than this (in generations) get young_age_fitness_boost.
   int young_age_threshold = 5;
   /// Fitness multiplier of young species (1 = none).
   double young_age_fitness_boost = 1.0;
-  /// A species that has not improved for more than this many generations gets no offspring
-  /// (unless it holds the population's best individual).
+  /// A species that has not improved for more than this many generations is treated as
+  /// stagnant_species says (unless it holds the generation's best individual).
   int species_dropoff_age = 50;
+  /// The fate of a stagnant species.
+  StagnantSpecies stagnant_species = StagnantSpecies::penalize;
   /// A species' best must exceed its previous best by more than this to count as improvement.
   double stagnation_delta = 0.0;
   /// Species older than this get old_age_penalty.
   int old_age_threshold = 30;
   /// Fitness multiplier of old species (1 = none).
   double old_age_penalty = 1.0;
+  /// Whether kill_worst_species_each and kill_worst_age act (the study's MultiNEAT read them
+  /// nowhere).
+  bool kill_worst_species = false;
   /// Every this many generations the worst species older than kill_worst_age is removed
-  /// (0 = never).
+  /// (0 = never; only with kill_worst_species).
   int kill_worst_species_each = 20;
   /// Minimum age of a species to be killed as the worst.
   int kill_worst_age = 40;
@@ -100,9 +140,11 @@ struct NeatParameters {
   double interspecies_crossover_rate = 0.001;
   /// Probability that an offspring of crossover is also mutated.
   double overall_mutation_rate = 0.1;
-  /// Parent selection by fitness-proportional roulette instead of tournament.
-  bool roulette_wheel_selection = false;
-  /// Contestants per tournament (drawn with replacement from the survivors).
+  /// How parents are chosen within a species.
+  ParentSelection parent_selection = ParentSelection::uniform;
+  /// How fitness values <= 0 count in the offspring allocation.
+  NonpositiveFitness nonpositive_fitness = NonpositiveFitness::floor;
+  /// Contestants per tournament (parent_selection "tournament"; drawn with replacement).
   int tournament_size = 4;
   /// Fraction of each species copied unchanged (rounded up; at least the champion).
   double elite_fraction = 0.02;
@@ -118,6 +160,10 @@ struct NeatParameters {
   double mutate_rem_link_prob = 0.01;
   /// Relative probability of the add-neuron (split a link) mutation.
   double mutate_add_neuron_prob = 0.5;
+  /// Add-neuron may split a link that starts at the bias input (MultiNEAT never does).
+  bool split_bias_links = false;
+  /// Add-neuron erases the split link (MultiNEAT) instead of keeping it disabled (NEAT 2002).
+  bool erase_split_link = true;
   /// Relative probability of removing a hidden neuron with one input and one output link.
   double mutate_rem_simple_neuron_prob = 0.0;
   /// Probability that an added link is recurrent (closes a cycle).
@@ -136,10 +182,18 @@ struct NeatParameters {
   // ---- weight and bias mutation ----
   /// Relative probability of the weight mutation.
   double mutate_weights_prob = 0.5;
-  /// Probability that a weight mutation replaces weights instead of perturbing them.
+  /// Probability that a weight mutation is "severe" (see severe_weight_mutation).
   double mutate_weights_severe_prob = 0.1;
+  /// What a severe weight mutation does.
+  SevereWeightMutation severe_weight_mutation = SevereWeightMutation::noop;
   /// Per-link probability that a weight mutation touches the link.
   double weight_mutation_rate = 0.9;
+  /// Probability that a touched link (not severe) gets a new random weight instead of a
+  /// perturbation (MultiNEAT's WeightReplacementRate).
+  double weight_replacement_rate = 0.2;
+  /// Touched links among this newest fraction of a genome's links (by innovation, never the
+  /// initial ones) are always replaced (MultiNEAT: 0.2; 0 = off).
+  double weight_replace_newest_fraction = 0.2;
   /// A perturbation adds uniform(-p, p) with p = this.
   double weight_mutation_max_power = 1.0;
   /// A replacement draws uniform(-p, p) with p = this.
@@ -168,6 +222,9 @@ struct NeatParameters {
   Activation output_activation = Activation::unsigned_sigmoid;
   /// Slope of every activation function.
   double activation_slope = 1.0;
+  /// Networks add each neuron's bias to its input sum (MultiNEAT's Activate() does not; the
+  /// study's bias genes only entered the compatibility distance).
+  bool neuron_bias_in_activation = false;
 
   /// Reads a `neat` object: every key optional (default), unknown keys and wrong types/ranges
   /// are errors. Checks cross-field constraints too (min_species <= max_species, ...).

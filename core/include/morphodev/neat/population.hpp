@@ -93,7 +93,9 @@ class Population {
  private:
   Population() = default;
   void speciate();
-  std::vector<int> offspring_counts(const std::vector<bool>& eligible) const;
+  std::vector<int> offspring_counts(const std::vector<bool>& eligible,
+                                   const std::vector<bool>& stagnant) const;
+  std::size_t parent_pool(std::size_t species_size) const;
   std::size_t select(const Species& s, std::size_t pool);
   Genome reproduce_one(std::size_t species_index, std::size_t pool);
 

@@ -24,15 +24,24 @@ NeatParameters paper_2002() {
   p.interspecies_crossover_rate = 0.001;
   p.overall_mutation_rate = 0.8;
   p.multipoint_crossover_rate = 1.0;
-  p.tournament_size = 1;  // uniform choice among the survivors, as in NEAT
+  p.parent_selection = ParentSelection::tournament;
+  p.tournament_size = 1;  // uniform choice among the best ceil(20 %), as in NEAT
+  p.nonpositive_fitness = NonpositiveFitness::shift;
+  p.stagnant_species = StagnantSpecies::drop;
+  p.min_compat_threshold = 0.2;
   p.elite_fraction = 0.0;
   p.mutate_add_neuron_prob = 0.03;
+  p.split_bias_links = true;
+  p.erase_split_link = false;
   p.mutate_add_link_prob = 0.05;
   p.mutate_rem_link_prob = 0.0;
   p.mutate_rem_simple_neuron_prob = 0.0;
   p.mutate_weights_prob = 0.8;
   p.mutate_weights_severe_prob = 0.1;
+  p.severe_weight_mutation = SevereWeightMutation::replace;
   p.weight_mutation_rate = 0.9;
+  p.weight_replacement_rate = 0.0;
+  p.weight_replace_newest_fraction = 0.0;
   p.weight_mutation_max_power = 2.5;
   p.weight_replacement_max_power = 2.5;
   p.max_weight = 8.0;
@@ -42,6 +51,7 @@ NeatParameters paper_2002() {
   p.hidden_activation = Activation::unsigned_sigmoid;
   p.output_activation = Activation::unsigned_sigmoid;
   p.activation_slope = 4.9;
+  p.neuron_bias_in_activation = true;
   return p;
 }
 

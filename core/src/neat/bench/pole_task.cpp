@@ -119,7 +119,7 @@ RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max
     const auto& genomes = pop.genomes();
     std::size_t champion = 0;
     for (std::size_t i = 0; i < genomes.size(); ++i) {
-      Network net(genomes[i]);
+      Network net(genomes[i], parameters.neuron_bias_in_activation);
       double fitness = 0.0;
       if (velocities) {
         const int t = balance(net, DoublePole::standard_start(), true, kBalanceSteps);
@@ -135,7 +135,7 @@ RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max
       if (fitness > pop.fitness(champion)) champion = i;
     }
     if (!velocities) {
-      Network net(genomes[champion]);
+      Network net(genomes[champion], parameters.neuron_bias_in_activation);
       if (balance(net, DoublePole::standard_start(), false, kBalanceSteps) == kBalanceSteps &&
           generalises(net)) {
         finish(genomes[champion], pop.evaluations() + static_cast<long long>(genomes.size()),
