@@ -1,3 +1,4 @@
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/experiment/trajectory.hpp"
+#include "morphodev/io/number_text.hpp"
 
 namespace morphodev::cli {
 
@@ -20,7 +22,44 @@ struct EvaluateArguments {
   int generation = -1;
   std::string trajectory;
   std::vector<std::string> physics;
+  std::vector<std::string> settings;
 };
+
+/// The --set NAME=VALUE morphology overrides, checked against the robot's parameters.
+MorphologyParameters parse_settings(const std::vector<std::string>& settings,
+                                    const RobotModel& robot) {
+  MorphologyParameters values;
+  for (const std::string& setting : settings) {
+    const std::size_t eq = setting.find('=');
+    const std::string name = setting.substr(0, eq);
+    const MorphologyParameterSpec* spec = nullptr;
+    for (const MorphologyParameterSpec& p : robot.morphology_parameters()) {
+      if (p.name == name) spec = &p;
+    }
+    if (spec == nullptr) {
+      std::string known;
+      for (const MorphologyParameterSpec& p : robot.morphology_parameters()) {
+        known += (known.empty() ? "" : ", ") + p.name;
+      }
+      throw InputError("", "--set",
+                       "expected NAME=VALUE with NAME a morphology parameter of " + robot.name() +
+                           " (" + known + "), got \"" + setting + "\"");
+    }
+    double value = 0.0;
+    const char* begin = setting.c_str() + (eq == std::string::npos ? setting.size() : eq + 1);
+    const char* end = setting.c_str() + setting.size();
+    const auto parsed = std::from_chars(begin, end, value);
+    if (eq == std::string::npos || begin == end || parsed.ec != std::errc() || parsed.ptr != end ||
+        value < spec->min || value > spec->max) {
+      throw InputError("", "--set",
+                       "expected " + name + "=VALUE with VALUE a number in [" +
+                           format_double(spec->min) + ", " + format_double(spec->max) +
+                           "], got \"" + setting + "\"");
+    }
+    values[name] = value;
+  }
+  return values;
+}
 
 /// Where the champions to evaluate come from, and under which experiment.
 struct Sources {
@@ -42,6 +81,11 @@ Sources find_sources(const EvaluateArguments& arguments) {
   } else if (fs::is_regular_file(source)) {
     sources.experiment_folder = source.parent_path().parent_path();
     sources.champion_files.push_back(source);
+    if (arguments.experiment.empty() && !is_experiment_results(sources.experiment_folder)) {
+      throw InputError(source.string(), "",
+                       "not inside a results folder: name the experiment to evaluate it under "
+                       "with --experiment FILE");
+    }
   } else {
     throw InputError(source.string(), "",
                      "expected a results folder, a run folder or a champion/genome file");
@@ -76,23 +120,30 @@ int evaluate(const EvaluateArguments& arguments) {
           ? load_results_experiment(sources.experiment_folder, plugins)
           : load_experiment(arguments.experiment, plugins);
   const Evaluator evaluator(config, plugins);
+  const MorphologyParameters overrides = parse_settings(arguments.settings, *config.robot);
 
   std::vector<std::string> backends = arguments.physics;
   if (backends.empty()) backends.push_back(config.physics.plugin);
   std::vector<std::shared_ptr<PhysicsBackend>> physics;
   for (size_t i = 0; i < backends.size(); ++i) {
-    const std::string pointer = "--physics";
     const nlohmann::json params =
         backends[i] == config.physics.plugin
             ? config.physics.params
             : plugins.resolve_parameters(PluginKind::kPhysics, backends[i], nlohmann::json::object(),
-                                         "", pointer);
+                                         "--physics", "/physics");
     physics.push_back(plugins.create<PhysicsBackend>(backends[i], params));
   }
   if (!arguments.trajectory.empty() && sources.champion_files.size() != 1) {
     throw InputError("", "--trajectory", "a trajectory needs exactly one champion to evaluate");
   }
 
+  if (!overrides.empty()) {
+    std::printf("morphology:");
+    for (const auto& [name, value] : overrides) {
+      std::printf(" %s=%s", name.c_str(), format_double(value).c_str());
+    }
+    std::printf(" (set), the rest as the development strategy gives them\n");
+  }
   std::printf("%-40s %6s %12s", "champion", "gen", "recorded");
   for (const std::string& name : backends) std::printf(" %16s %9s", name.c_str(), "ms");
   std::printf("\n");
@@ -100,7 +151,9 @@ int evaluate(const EvaluateArguments& arguments) {
   for (const fs::path& file : sources.champion_files) {
     const Champion champion = read_champion(file);
     const int generation = arguments.generation >= 0 ? arguments.generation : champion.generation;
-    const RobotInstance robot = evaluator.robot_at(generation);
+    MorphologyParameters morphology = evaluator.morphology_at(generation);
+    for (const auto& [name, value] : overrides) morphology[name] = value;
+    const RobotInstance robot = evaluator.robot_for(morphology);
     std::printf("%-40s %6d %12.6f", file.string().c_str(), generation, champion.fitness);
     for (size_t i = 0; i < physics.size(); ++i) {
       std::unique_ptr<TrajectoryWriter> writer;
@@ -111,7 +164,7 @@ int evaluate(const EvaluateArguments& arguments) {
       std::printf(" %16.6f %9.2f", timed.result.fitness, timed.milliseconds);
       if (!timed.result.sane) std::printf(" (blew up)");
       const bool recorded_backend = backends[i] == config.physics.plugin;
-      if (recorded_backend && arguments.generation < 0 && champion.run > 0 &&
+      if (recorded_backend && arguments.generation < 0 && overrides.empty() && champion.run > 0 &&
           timed.result.fitness != champion.fitness) {
         all_match = false;
       }
@@ -145,6 +198,9 @@ void add_evaluate_command(CLI::App& app, Action& action) {
   command->add_option("--physics", arguments->physics,
                       "Physics backends to evaluate on, comma-separated (default: the experiment's)")
       ->delimiter(',');
+  command->add_option("--set", arguments->settings,
+                      "Morphology parameter NAME=VALUE overriding the development strategy's "
+                      "(repeatable), e.g. --set motion_range_scale=0.983");
   command->callback(
       [arguments, &action] { action = [arguments] { return evaluate(*arguments); }; });
 }

@@ -52,6 +52,14 @@ def write_experiment(folder, name, finals, generations=30, development="developm
                     "evaluations", "best_neurons", "best_links", parameter,
                     "motion_range_scale", "failed_evaluations", "reused_evaluations", "wall_s"],
                    rows)
+        # Species: one founder species of 50, splitting into two, then three (ids 1, 2, 3).
+        species_rows = []
+        for g in range(generations):
+            k = 1 + min(g // 10, 2)
+            sizes = [50 - 10 * (k - 1)] + [10] * (k - 1)
+            species_rows += [[g, i + 1, size] for i, size in enumerate(sizes)]
+        _write_csv(folder / f"run-{run:02d}" / "species.csv", ["generation", "species_id", "size"],
+                   species_rows)
         summary.append([run, 1000 + run, f"{final:.6f}", f"{final:.6f}", generations - 1])
         (folder / f"run-{run:02d}" / "champion.json").write_text(
             json.dumps({"fitness": final, "generation": generations - 1, "genome": genome()}),

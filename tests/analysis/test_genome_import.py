@@ -58,6 +58,34 @@ class GenomeImport(TempDirCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn(f"{missing}: /: cannot read the file", result.stderr)
 
+    def test_evaluate_replays_an_imported_genome_on_a_set_morphology(self):
+        genome = self.tmp / "mr.json"
+        self.assertEqual(morphodev("genome", "import", DATA / "rom_winner_genome_0.pkl", "-o",
+                                   genome).returncode, 0)
+        experiment = SOURCE_DIR / "experiments" / "study_replay" / "nodev_robot_v0.json"
+
+        def fitness(*extra):
+            result = morphodev("evaluate", genome, "--experiment", experiment, *extra)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            return float(result.stdout.strip().splitlines()[-1].split()[-2])
+
+        full = fitness()
+        half = fitness("--set", "motion_range_scale=0.5")
+        self.assertNotEqual(full, half)
+        self.assertEqual(half, fitness("--set", "motion_range_scale=0.5"))
+
+        result = morphodev("evaluate", genome)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn(f"{genome}: /: not inside a results folder", result.stderr)
+        result = morphodev("evaluate", genome, "--experiment", experiment, "--set", "tail=1")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--set: expected NAME=VALUE with NAME a morphology parameter", result.stderr)
+        result = morphodev("evaluate", genome, "--experiment", experiment, "--set",
+                           "motion_range_scale=7")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--set: expected motion_range_scale=VALUE with VALUE a number in [0.1, 1.5]",
+                      result.stderr)
+
     def test_usage_errors_exit_with_2(self):
         self.assertEqual(morphodev("genome").returncode, 2)
         self.assertEqual(morphodev("genome", "import").returncode, 2)

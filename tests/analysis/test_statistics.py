@@ -2,12 +2,15 @@
 
 import csv
 import math
+import unittest
 from functools import lru_cache
 
 import numpy as np
+from scipy import stats as scipy_stats
 
 import synthetic
 from helpers import TempDirCase, run_tool
+from morphodev_analysis import stats
 
 
 def exact_two_sided_p(a, b):
@@ -95,7 +98,8 @@ class SuiteTable(TempDirCase):
 
     def test_markdown_table_is_written_and_printed(self):
         md = (self.tmp / "out" / "results_table.md").read_text(encoding="utf-8")
-        self.assertIn("| condition | n | median (m) | q25 (m) | q75 (m) | p-value | verdict |", md)
+        self.assertIn("| condition | n | median (m) | q25 (m) | q75 (m) | U | p-value | "
+                      "p (paper's test) | verdict |", md)
         for label in ("NoDev", "Growth-20", "Growth-60", "MR-20", "MR-60"):
             self.assertIn(f"| {label} |", md)
             self.assertIn(f"| {label} |", self.result.stdout)
@@ -131,6 +135,60 @@ class Verdicts(TempDirCase):
         self.assertEqual(p, 1.0)
 
 
+def samples_with_u(u, n=20):
+    """Two samples of n distinct values whose Mann-Whitney U (of the first) is u."""
+    b = [float(j) for j in range(n)]
+    counts = [u // n + (1 if i < u % n else 0) for i in range(n)]
+    a = [c - 0.5 + i * 1e-4 for i, c in enumerate(counts)]
+    return a, b
+
+
+class PaperTest(unittest.TestCase):
+    """The paper's seven p-values are the normal approximation with continuity correction."""
+
+    #: condition, U (n = 20 + 20) and the p-value the paper printed.
+    PUBLISHED = [("growth_20", 135, 0.08103), ("growth_40", 133, 0.07205),
+                 ("growth_60", 85, 0.00195), ("growth_80", 115, 0.02227),
+                 ("growth_100", 105, 0.01058), ("growth_120", 132, 0.06787),
+                 ("mr_60", 170, 0.42488)]
+
+    def test_seven_published_pairs(self):
+        for name, u, p in self.PUBLISHED:
+            self.assertAlmostEqual(stats.normal_cc_p(u, 20, 20), p, places=5, msg=name)
+            # Symmetric in U: the other sample's U gives the same p.
+            self.assertAlmostEqual(stats.normal_cc_p(400 - u, 20, 20), p, places=5, msg=name)
+
+    def test_agrees_with_scipy_on_samples_with_that_u(self):
+        for name, u, p in self.PUBLISHED:
+            a, b = samples_with_u(u)
+            res = scipy_stats.mannwhitneyu(a, b, alternative="two-sided", method="asymptotic",
+                                           use_continuity=True)
+            self.assertEqual(res.statistic, u, msg=name)
+            self.assertAlmostEqual(res.pvalue, p, places=5, msg=name)
+            # The exact test gives other values (0.00143 for Growth-60): the paper did not use it.
+            exact = scipy_stats.mannwhitneyu(a, b, alternative="two-sided", method="exact")
+            self.assertNotAlmostEqual(exact.pvalue, p, places=5, msg=name)
+
+    def test_the_table_reports_both(self):
+        a, b = samples_with_u(85)
+        table = stats.comparison_table([FakeExperiment("growth_60", a),
+                                        FakeExperiment("nodev", b)], "nodev")
+        row = table.set_index("condition").loc["growth_60"]
+        self.assertEqual(row["test"], "exact")
+        self.assertAlmostEqual(row["p_value"], 0.00143, places=5)
+        self.assertAlmostEqual(row["p_normal_cc"], 0.00195, places=5)
+
+
+class FakeExperiment:
+    """The little of an experiment's results comparison_table reads."""
+
+    def __init__(self, name, finals):
+        self.name = name
+        self._finals = finals
+
+    def final_best(self):
+        return self._finals
+
+
 if __name__ == "__main__":
-    import unittest
     unittest.main()

@@ -10,6 +10,7 @@ for run in "$a"/run-*; do
   name=$(basename "$run")
   diff <(strip_wall "$run/generations.csv") <(strip_wall "$b/$name/generations.csv")
   cmp "$run/champion.json" "$b/$name/champion.json"
+  cmp "$run/species.csv" "$b/$name/species.csv"
   count=$((count + 1))
 done
 [[ $count -gt 0 ]] || { echo "no runs in $a" >&2; exit 1; }

@@ -1,7 +1,15 @@
 #include <catch2/catch.hpp>
 
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
+#include <string>
+
 #include "morphodev/experiment/runner.hpp"
 #include "morphodev/io/json_file.hpp"
+#include "morphodev/neat/rng.hpp"
+#include "morphodev/neat/seeds.hpp"
 #include "test_support.hpp"
 
 using namespace morphodev;
@@ -25,6 +33,7 @@ void require_same_results(const fs::path& a, const fs::path& b, int runs) {
     REQUIRE(generations_without_wall_time(a / name / "generations.csv") ==
             generations_without_wall_time(b / name / "generations.csv"));
     REQUIRE(read_text(a / name / "champion.json") == read_text(b / name / "champion.json"));
+    REQUIRE(read_text(a / name / "species.csv") == read_text(b / name / "species.csv"));
   }
 }
 
@@ -46,6 +55,42 @@ TEST_CASE("a run writes the results layout of docs/user-guide.md#results") {
   const nlohmann::json champion = read_json_file(out / "run-02" / "champion.json");
   CHECK(champion.at("fitness").get<double>() == summary.runs[1].best_ever);
   CHECK(fs::exists(out / "run-01" / "checkpoint.json"));
+}
+
+TEST_CASE("species.csv holds every generation's species sizes") {
+  const ExperimentConfig config = test_experiment("tiny.json");
+  const fs::path out = fresh_folder("species");
+  run_experiment(config, build_plugins(), quiet_options(out, 2));
+  std::istringstream species(read_text(out / "run-01" / "species.csv"));
+  std::string line;
+  std::getline(species, line);
+  CHECK(line == "generation,species_id,size");
+  std::map<int, int> members;
+  std::map<int, int> count;
+  while (std::getline(species, line)) {
+    int generation = 0, id = 0, size = 0;
+    char c1 = 0, c2 = 0;
+    std::istringstream row(line);
+    row >> generation >> c1 >> id >> c2 >> size;
+    REQUIRE((row && c1 == ',' && c2 == ','));
+    CHECK(size > 0);
+    members[generation] += size;
+    count[generation] += 1;
+  }
+  REQUIRE(static_cast<int>(members.size()) == config.generations);
+  for (const auto& [generation, total] : members) {
+    CHECK(total == config.neat.population_size);
+  }
+  // The species column of generations.csv counts the same species.
+  std::istringstream generations(read_text(out / "run-01" / "generations.csv"));
+  std::getline(generations, line);
+  for (int g = 0; std::getline(generations, line); ++g) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() > 6);
+    CHECK(std::stoi(cells[6]) == count[g]);
+  }
 }
 
 TEST_CASE("the same seed gives identical results with one thread or two") {
@@ -117,8 +162,21 @@ TEST_CASE("only-run runs one run and the summary lists the finished ones") {
   CHECK(fs::exists(out / "run-02" / "champion.json"));
 }
 
-TEST_CASE("run seeds are distinct and stable") {
-  CHECK(run_seed(1, 1) != run_seed(1, 2));
-  CHECK(run_seed(1, 1) != run_seed(2, 1));
-  CHECK(run_seed(1, 1) == run_seed(1, 1));
+TEST_CASE("run seeds are distinct per run and per condition, and stable") {
+  CHECK(run_seed(1, "nodev", 1) != run_seed(1, "nodev", 2));
+  CHECK(run_seed(1, "nodev", 1) != run_seed(2, "nodev", 1));
+  CHECK(run_seed(1, "nodev", 1) == run_seed(1, "nodev", 1));
+  // Conditions of one suite share the suite's seed but not their runs' seeds.
+  std::set<std::uint64_t> seeds;
+  for (const char* name : {"nodev", "growth_20", "growth_60", "mr_60", "mr_120"}) {
+    for (int run = 1; run <= 20; ++run) seeds.insert(run_seed(2020, name, run));
+  }
+  CHECK(seeds.size() == 100);
+  // The documented rule, spelt out with splitmix64 and FNV-1a.
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : std::string("mr_60")) h = (h ^ c) * 0x100000001b3ULL;
+  std::uint64_t state = 2020 + 0x9e3779b97f4a7c15ULL * (h - 1);
+  std::uint64_t experiment_seed = morphodev::neat::splitmix64(state);
+  state = experiment_seed + 0x9e3779b97f4a7c15ULL * 2;
+  CHECK(run_seed(2020, "mr_60", 3) == morphodev::neat::splitmix64(state));
 }

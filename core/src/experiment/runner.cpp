@@ -19,6 +19,7 @@
 #include "morphodev/io/number_text.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/neat/population.hpp"
+#include "morphodev/neat/seeds.hpp"
 #include "morphodev/version.hpp"
 #include "progress.hpp"
 
@@ -82,6 +83,16 @@ void write_generations_csv(const fs::path& file, const std::string& header,
   write_file_atomically(file, text);
 }
 
+constexpr const char* kSpeciesHeader = "generation,species_id,size";
+
+/// The species.csv rows of a generation: the species its genomes were evaluated in.
+void append_species_rows(const neat::Population& population, std::vector<std::string>& rows) {
+  for (const neat::Species& species : population.species()) {
+    rows.push_back(std::to_string(population.generation()) + ',' + std::to_string(species.id) +
+                   ',' + std::to_string(species.members.size()));
+  }
+}
+
 void write_summary_csv(const fs::path& file, const std::vector<RunSummary>& runs) {
   std::string text = "run,seed,final_best,best_ever,generation_of_best_ever\n";
   for (const RunSummary& r : runs) {
@@ -103,6 +114,7 @@ nlohmann::json champion_json(const neat::Population& population, int run, std::u
 /// State of one run kept in its checkpoint, beside the population.
 struct RunState {
   std::vector<std::string> rows;
+  std::vector<std::string> species_rows;  // species.csv: generation,species_id,size
   double wall_seconds = 0.0;
   double final_best = 0.0;
 };
@@ -123,7 +135,7 @@ class RunRunner {
   /// Runs (or resumes, or finds finished) one run; returns its summary, or nothing when it
   /// stopped early (stop_after).
   std::optional<RunSummary> run(int run, int runs) {
-    const std::uint64_t seed = run_seed(config_.seed, run);
+    const std::uint64_t seed = run_seed(config_.seed, config_.name, run);
     const fs::path folder = out_ / run_folder_name(run);
     fs::create_directories(folder);
     const fs::path checkpoint_file = folder / kCheckpointFile;
@@ -141,6 +153,7 @@ class RunRunner {
       population = std::make_unique<neat::Population>(
           neat::Population::restore(checkpoint.at("population")));
       state.rows = checkpoint.at("rows").get<std::vector<std::string>>();
+      state.species_rows = checkpoint.value("species_rows", std::vector<std::string>{});
       state.wall_seconds = checkpoint.at("wall_seconds").get<double>();
       state.final_best = checkpoint.at("final_best").get<double>();
       if (cache && checkpoint.contains("fitness_cache")) {
@@ -173,6 +186,7 @@ class RunRunner {
       }
       const int best_before = population->best_ever_generation();
       const double best_fitness_before = population->best_ever_fitness();
+      append_species_rows(*population, state.species_rows);
       const neat::GenerationStats stats = population->epoch();
       evaluations_done += static_cast<int>(results.size());
       final_best = stats.best;
@@ -182,6 +196,7 @@ class RunRunner {
       state.rows.push_back(generation_row(stats, *config_.robot, morphology, failed, reused, wall));
       state.wall_seconds += wall;
       write_generations_csv(folder / "generations.csv", header_, state.rows);
+      write_generations_csv(folder / "species.csv", kSpeciesHeader, state.species_rows);
       if (generation == 0 || population->best_ever_generation() != best_before ||
           population->best_ever_fitness() != best_fitness_before) {
         write_file_atomically(folder / "champion.json",
@@ -192,6 +207,7 @@ class RunRunner {
                                 {"seed", seed},
                                 {"generation", population->generation()},
                                 {"rows", state.rows},
+                                {"species_rows", state.species_rows},
                                 {"wall_seconds", state.wall_seconds},
                                 {"final_best", final_best},
                                 {"best_ever", population->best_ever_fitness()},
@@ -270,11 +286,9 @@ void synchronised(RunCoordinator* coordinator, bool participate, Work&& work) {
 
 }  // namespace
 
-std::uint64_t run_seed(std::uint64_t seed, int run) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(run);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+std::uint64_t run_seed(std::uint64_t seed, const std::string& experiment, int run) {
+  return neat::derive_seed(neat::derive_seed(seed, neat::fnv1a64(experiment)),
+                           static_cast<std::uint64_t>(run));
 }
 
 namespace {
@@ -294,7 +308,7 @@ std::vector<RunSummary> collect_finished(const ExperimentConfig& config, const f
     if (!fs::exists(checkpoint)) continue;
     const nlohmann::json state = read_json_file(checkpoint);
     if (state.at("generation").get<int>() < config.generations) continue;
-    finished.push_back(RunSummary{run, run_seed(config.seed, run),
+    finished.push_back(RunSummary{run, run_seed(config.seed, config.name, run),
                                   state.at("final_best").get<double>(),
                                   state.at("best_ever").get<double>(),
                                   state.at("generation_of_best_ever").get<int>()});

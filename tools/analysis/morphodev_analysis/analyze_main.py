@@ -159,6 +159,12 @@ def main(argv=None):
 
     written += draw_best_networks(curve_exps, out_dir, notes)
 
+    species_paths = figures.species_sizes(curve_exps, out_dir)
+    if species_paths:
+        written += species_paths
+    else:
+        notes.append("no species.csv for the chosen conditions: no species-size figure")
+
     rob = load_robustness(root, experiments)
     if rob is not None:
         rob_names = sorted(set(rob["condition"]) | set(names), key=style.sort_key)

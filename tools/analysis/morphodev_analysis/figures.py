@@ -200,3 +200,33 @@ def robustness(rob, colours, out_dir, stem="robustness"):
                bbox_to_anchor=(0.5, 1.04))
     fig.tight_layout()
     return style.save(fig, out_dir, stem)
+
+
+def species_sizes(experiments, out_dir, stem="species_sizes"):
+    """Stacked species sizes per generation of each condition's best run, one panel each (as
+    the study's authors plotted their runs). Returns the files written ([] without species.csv)."""
+    panels = []
+    for exp in experiments:
+        run = stats.best_run(exp)
+        if run in exp.species:
+            panels.append((exp, run, exp.species[run]))
+    if not panels:
+        return []
+    fig, axes = plt.subplots(len(panels), 1, figsize=(6.4, 2.2 * len(panels) + 0.4),
+                             squeeze=False, sharex=True)
+    palette = plt.get_cmap("tab20").colors
+    for ax, (exp, run, df) in zip(axes[:, 0], panels):
+        table = df.pivot_table(index="generation", columns="species_id", values="size",
+                               aggfunc="sum", fill_value=0).sort_index(axis=1)
+        colours = [palette[i % len(palette)] for i in range(table.shape[1])]
+        ax.stackplot(table.index, table.to_numpy().T, colors=colours, linewidth=0.3,
+                     edgecolor="white")
+        counts = (table > 0).sum(axis=1)
+        ax.set_ylabel("Genomes")
+        ax.set_ylim(0, table.sum(axis=1).max())
+        ax.set_title(f"{style.label(exp.name)}, run {run}: {table.shape[1]} species in all, "
+                     f"{counts.min()}–{counts.max()} at a time", fontsize=9)
+        ax.set_xlim(table.index.min(), table.index.max())
+    axes[-1, 0].set_xlabel("Generation")
+    fig.suptitle("Species sizes per generation (stacked; one colour per species)", fontsize=10)
+    return style.save(fig, out_dir, stem)

@@ -12,6 +12,7 @@ from .errors import InputError
 
 SUMMARY_COLUMNS = ["run", "final_best"]
 GENERATION_COLUMNS = ["generation", "best"]
+SPECIES_COLUMNS = ["generation", "species_id", "size"]
 #: generations.csv columns that are not morphology parameters.
 KNOWN_GENERATION_COLUMNS = {
     "generation", "best", "mean", "median", "q25", "q75", "species", "evaluations",
@@ -29,6 +30,7 @@ class Experiment:
     config: dict
     summary: pd.DataFrame
     generations: dict = field(default_factory=dict)  # run number -> DataFrame
+    species: dict = field(default_factory=dict)  # run number -> species.csv DataFrame
     notes: list = field(default_factory=list)
 
     def final_best(self):
@@ -122,6 +124,12 @@ def load_experiment(folder):
             df = read_csv(p / "generations.csv", GENERATION_COLUMNS)
             if len(df):
                 generations[run] = df.sort_values("generation").reset_index(drop=True)
+    species = {}
+    for run, p in run_dirs(folder).items():
+        if (p / "species.csv").is_file():
+            df = read_csv(p / "species.csv", SPECIES_COLUMNS)
+            if len(df):
+                species[run] = df.sort_values(["generation", "species_id"]).reset_index(drop=True)
     summary = None
     has_summary = (folder / "summary.csv").is_file()
     if has_summary:
@@ -144,7 +152,7 @@ def load_experiment(folder):
     if missing_curves:
         notes.append(f"{name}: no generations.csv for run(s) {', '.join(map(str, missing_curves))}")
     return Experiment(name=name, path=folder, config=config, summary=summary,
-                      generations=generations, notes=notes)
+                      generations=generations, species=species, notes=notes)
 
 
 def load_results(root):

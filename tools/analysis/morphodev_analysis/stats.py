@@ -39,6 +39,21 @@ def mann_whitney(a, b):
     return float(res.statistic), float(min(res.pvalue, 1.0)), method
 
 
+def normal_cc_p(u, n_a, n_b):
+    """The paper's test: two-sided p of U under the normal approximation with continuity
+    correction and no tie correction, 2 P(Z >= (|U - n_a n_b / 2| - 1/2) / sd) with
+    sd = sqrt(n_a n_b (n_a + n_b + 1) / 12).
+
+    The IJCNN 2020 study's seven published p-values are exactly this for whole-number U
+    (n = 20 + 20); on samples without ties it is what scipy's asymptotic Mann-Whitney gives.
+    """
+    if not (n_a and n_b) or u is None or not np.isfinite(u):
+        return np.nan
+    sd = np.sqrt(n_a * n_b * (n_a + n_b + 1) / 12.0)
+    z = max(abs(u - n_a * n_b / 2.0) - 0.5, 0.0) / sd
+    return float(min(1.0, 2.0 * stats.norm.sf(z)))
+
+
 def stars(p):
     """Significance stars: *** p<0.001, ** p<0.01, * p<0.05, 'n.s.' otherwise."""
     if p is None or not np.isfinite(p):
@@ -69,7 +84,9 @@ def verdict(p, median, base_median, u, n_a, n_b, alpha, base_label):
 
 
 def comparison_table(experiments, baseline=None, alpha=0.05):
-    """One row per condition: condition, label, n, median, q25, q75, U, p_value, stars, verdict."""
+    """One row per condition: condition, label, n, median, q25, q75, U, p_value (exact test when
+    it applies, see mann_whitney; its method in test), p_normal_cc (the paper's normal
+    approximation, see normal_cc_p), stars and verdict (both from p_value)."""
     base = next((e for e in experiments if e.name == baseline), None)
     base_values = base.final_best() if base is not None else None
     base_label = style.label(baseline) if baseline else ""
@@ -80,12 +97,14 @@ def comparison_table(experiments, baseline=None, alpha=0.05):
         n, median, q25, q75 = describe(values)
         row = {"condition": exp.name, "label": style.label(exp.name), "n": n, "median": median,
                "q25": q25, "q75": q75, "U": np.nan, "p_value": np.nan, "test": "",
+               "p_normal_cc": np.nan,
                "stars": "", "verdict": ""}
         if base is not None and exp is base:
             row["verdict"] = "baseline"
         elif base is not None:
             u, p, method = mann_whitney(values, base_values)
             row.update(U=u, p_value=p, test=method, stars=stars(p),
+                       p_normal_cc=normal_cc_p(u, n, len(base_values)),
                        verdict=verdict(p, median, base_median, u, n, len(base_values), alpha,
                                        base_label))
         rows.append(row)

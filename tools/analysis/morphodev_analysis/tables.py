@@ -26,15 +26,23 @@ def comparison_markdown(table, baseline_label, alpha):
     if baseline_label:
         lines.append(f"Final-generation best fitness (distance travelled, m) per condition; "
                      f"two-sided Mann-Whitney U test against {baseline_label}, α = {alpha:g}.")
+        lines.append("p-value: the exact distribution of U when there are no ties and n <= 50 "
+                     "(else the normal approximation with tie and continuity correction); "
+                     "p (paper's test): the normal approximation with continuity correction "
+                     "and no tie correction, the test whose values the paper published. "
+                     "The verdict uses the first.")
     else:
         lines.append("Final-generation best fitness (distance travelled, m) per condition; "
                      "no baseline, so no tests.")
     lines.append("")
-    lines.append("| condition | n | median (m) | q25 (m) | q75 (m) | p-value | verdict |")
-    lines.append("|---|---|---|---|---|---|---|")
+    lines.append("| condition | n | median (m) | q25 (m) | q75 (m) | U | p-value | p (paper's test) "
+                 "| verdict |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
+        u = "—" if not np.isfinite(r["U"]) else f"{r['U']:g}"
         lines.append(f"| {r['label']} | {int(r['n'])} | {_num(r['median'])} | {_num(r['q25'])} | "
-                     f"{_num(r['q75'])} | {format_p(r['p_value'])} | {r['verdict'] or '—'} |")
+                     f"{_num(r['q75'])} | {u} | {format_p(r['p_value'])} | "
+                     f"{format_p(r['p_normal_cc'])} | {r['verdict'] or '—'} |")
     return "\n".join(lines) + "\n"
 
 

@@ -80,8 +80,11 @@ struct ExperimentSummary {
   std::vector<RunSummary> runs;
 };
 
-/// The seed of run number `run` (1-based) of an experiment with seed `seed`.
-std::uint64_t run_seed(std::uint64_t seed, int run);
+/// The seed of run number `run` (1-based) of the experiment named `experiment` with seed
+/// `seed`: derive_seed(derive_seed(seed, fnv1a64(experiment)), run). Conditions of one suite
+/// (same seed, other names) get independent seeds; the same condition on another physics
+/// backend (same name) gets the same ones.
+std::uint64_t run_seed(std::uint64_t seed, const std::string& experiment, int run);
 
 /// Runs an experiment (every run, or the chosen one) into its output folder.
 /// @throws InputError when the output folder exists without resume/force, or resume meets a

@@ -95,7 +95,7 @@ struct EpochTiming {
 /// timing) from `seed`.
 EpochTiming time_epochs(const NeatParameters& parameters, std::uint64_t seed, int generations);
 
-/// The seed of run `run` of a benchmark started with `seed` (splitmix64 of seed + run).
+/// The seed of run `run` of a benchmark started with `seed`: derive_seed(seed, run).
 std::uint64_t run_seed(std::uint64_t seed, int run);
 
 }  // namespace morphodev::neat::bench

@@ -1,5 +1,6 @@
 #include "morphodev/neat/benchmarks.hpp"
 #include "morphodev/neat/rng.hpp"
+#include "morphodev/neat/seeds.hpp"
 
 namespace morphodev::neat::bench {
 namespace {
@@ -87,8 +88,7 @@ NeatParameters pole_nv_parameters() {
 }
 
 std::uint64_t run_seed(std::uint64_t seed, int run) {
-  std::uint64_t s = seed + static_cast<std::uint64_t>(run);
-  return splitmix64(s);
+  return derive_seed(seed, static_cast<std::uint64_t>(run));
 }
 
 }  // namespace morphodev::neat::bench
