@@ -4,21 +4,41 @@
 /// A concrete robot: numbers only, every morphology parameter already applied. This is what
 /// physics backends build; they never see the robot file or the morphology parameters.
 
+#include <array>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "morphodev/geometry.hpp"
 
 namespace morphodev {
 
-/// A rigid body, a box with uniform density.
+/// Shape of a body's collision geometry (and of its default inertia).
+enum class BodyShape {
+  /// A box of full extents size.
+  kBox,
+  /// A cylinder along the body's z axis: diameter size[0] (== size[1]), length size[2].
+  kCylinder,
+};
+
+/// An inertia tensor about the centre of mass in the body frame, kg m^2:
+/// {Ixx, Iyy, Izz, Ixy, Ixz, Iyz} (products of inertia as the tensor's off-diagonal entries).
+using InertiaTensor = std::array<double, 6>;
+
+/// A rigid body.
 struct BodyInstance {
   /// Unique name from the robot file.
   std::string name;
-  /// Full box extents along the body's own x, y, z axes.
+  /// Shape of the body.
+  BodyShape shape = BodyShape::kBox;
+  /// Full extents along the body's own x, y, z axes (a cylinder: diameter, diameter, length).
   Vec3 size{0.0, 0.0, 0.0};
   /// Mass in kg.
   double mass = 0.0;
+  /// Inertia about the centre of mass in the body frame; empty: the shape's, uniform density
+  /// (use body_inertia()).
+  std::optional<InertiaTensor> inertia;
   /// Start pose in the world frame.
   Pose pose;
   /// Linear velocity at the start, world frame (zero for robots; used by physics tests).
@@ -55,13 +75,20 @@ struct JointInstance {
   Vec3 anchor{0.0, 0.0, 0.0};
   /// Unit joint axis in world coordinates at the start pose.
   Vec3 axis{0.0, 0.0, 1.0};
-  /// Lower position limit (rad or m), relative to the start pose.
+  /// Lower position limit (rad or m), relative to the start pose; -infinity when cyclic.
   double lower = 0.0;
-  /// Upper position limit (rad or m), relative to the start pose.
+  /// Upper position limit (rad or m), relative to the start pose; +infinity when cyclic.
   double upper = 0.0;
+  /// A cyclic revolute joint has no position limits: it turns freely past +-pi, its position
+  /// is reported continuously (not wrapped), and its servo takes the shorter way to the target
+  /// (the error target - position wrapped into [-pi, pi)).
+  bool cyclic = false;
   /// A locked joint holds its start pose rigidly and takes no target.
   bool locked = false;
-  /// Servo driving the joint; ignored when locked.
+  /// A held joint keeps a degree of freedom; its servo holds it at its start pose (target 0)
+  /// within the servo's effort limit, so it yields under a larger load. Not controlled.
+  bool held = false;
+  /// Servo driving the joint (controlled or held); ignored when locked.
   ServoInstance servo;
 };
 
@@ -95,6 +122,36 @@ struct RobotInstance {
   std::vector<TargetRange> controlled;
   /// The point the fitness function tracks.
   BodyPoint tracked_point;
+  /// Whether bodies of the robot collide with each other (not only with the ground).
+  bool self_collision = false;
+  /// Body pairs (first < second) that never collide with each other when self_collision is on:
+  /// every pair joined directly by a joint, plus the pairs the robot file excludes.
+  std::vector<std::pair<int, int>> collision_exclusions;
 };
+
+/// The inertia of a body: its own, or that of its shape with uniform density.
+inline InertiaTensor body_inertia(const BodyInstance& body) {
+  if (body.inertia) return *body.inertia;
+  const double m = body.mass;
+  const double x = body.size[0], y = body.size[1], z = body.size[2];
+  if (body.shape == BodyShape::kCylinder) {
+    const double r = x / 2.0;
+    const double side = m * (3.0 * r * r + z * z) / 12.0;
+    return {side, side, m * r * r / 2.0, 0.0, 0.0, 0.0};
+  }
+  return {m * (y * y + z * z) / 12.0, m * (x * x + z * z) / 12.0, m * (x * x + y * y) / 12.0,
+          0.0, 0.0, 0.0};
+}
+
+/// Whether two bodies may collide with each other (self_collision on and the pair not
+/// excluded).
+inline bool bodies_collide(const RobotInstance& robot, int a, int b) {
+  if (!robot.self_collision || a == b) return false;
+  const std::pair<int, int> key = a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+  for (const auto& pair : robot.collision_exclusions) {
+    if (pair == key) return false;
+  }
+  return true;
+}
 
 }  // namespace morphodev

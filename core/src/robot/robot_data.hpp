@@ -25,7 +25,7 @@ struct RobotJointSpec {
   double target_lower = 0.0;
   /// Upper end of the nominal target range.
   double target_upper = 0.0;
-  /// Locked position from the file.
+  /// Locked (or held) position from the file.
   double locked_position = 0.0;
 };
 
@@ -43,6 +43,10 @@ struct RobotModel::Data {
   std::vector<int> controlled;
   BodyPoint tracked_point;
   std::vector<MorphologyParameterSpec> parameters;
+  /// Whether the robot's bodies collide with each other.
+  bool self_collision = false;
+  /// Pairs (new body indices, first < second) that never collide.
+  std::vector<std::pair<int, int>> collision_exclusions;
 };
 
 /// Builds the parsed robot from a document that passed the schema. Appends every semantic

@@ -1,5 +1,7 @@
+#include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -25,6 +27,21 @@ double norm(const Vec3& v) {
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
+/// Rotation matrix of a unit quaternion (w, x, y, z), row-major.
+std::array<std::array<double, 3>, 3> rotation_matrix(const Quaternion& q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
+/// Whether the symmetric matrix {a, b, c, ab, ac, bc} is positive definite (Sylvester).
+bool definite(const InertiaTensor& m) {
+  const double a = m[0], b = m[1], c = m[2], ab = m[3], ac = m[4], bc = m[5];
+  const double det = a * (b * c - bc * bc) - ab * (ab * c - bc * ac) + ac * (ab * bc - b * ac);
+  return a > 0 && a * b - ab * ab > 0 && det > 0;
+}
+
 /// Collects problems with the file name filled in.
 class Reporter {
  public:
@@ -39,6 +56,59 @@ class Reporter {
   std::vector<Problem>* problems_;
 };
 
+/// A unit quaternion from a JSON array of 4 numbers; false for the zero quaternion.
+bool unit_quaternion(const json& q, Quaternion* out) {
+  Quaternion rotation{q[0].get<double>(), q[1].get<double>(), q[2].get<double>(),
+                      q[3].get<double>()};
+  const double length = std::sqrt(rotation[0] * rotation[0] + rotation[1] * rotation[1] +
+                                  rotation[2] * rotation[2] + rotation[3] * rotation[3]);
+  if (!(length > 1e-12)) return false;
+  for (double& c : rotation) c /= length;
+  *out = rotation;
+  return true;
+}
+
+/// The body's own inertia tensor (body frame) from its "inertia" object; reports problems.
+std::optional<InertiaTensor> parse_inertia(const json& item, const std::string& pointer,
+                                           const Reporter& report) {
+  const bool moments = item.contains("moments");
+  const bool tensor = item.contains("tensor");
+  if (moments == tensor) {
+    report(pointer, "give exactly one of \"moments\" (principal moments, with an optional "
+                    "\"frame\") or \"tensor\"");
+    return std::nullopt;
+  }
+  if (tensor && item.contains("frame")) {
+    report(pointer + "/frame", "a frame goes with \"moments\"; a \"tensor\" is in the body frame");
+    return std::nullopt;
+  }
+  InertiaTensor inertia{};
+  if (moments) {
+    const Vec3 m = vec3(item.at("moments"));
+    Quaternion frame = kIdentityRotation;
+    if (item.contains("frame") && !unit_quaternion(item.at("frame"), &frame)) {
+      report(pointer + "/frame", "must be a non-zero quaternion (w, x, y, z)");
+      return std::nullopt;
+    }
+    // R diag(m) R^T in the body frame.
+    const auto r = rotation_matrix(frame);
+    auto entry = [&](int i, int k) {
+      return r[i][0] * m[0] * r[k][0] + r[i][1] * m[1] * r[k][1] + r[i][2] * m[2] * r[k][2];
+    };
+    inertia = {entry(0, 0), entry(1, 1), entry(2, 2), entry(0, 1), entry(0, 2), entry(1, 2)};
+  } else {
+    const json& t = item.at("tensor");
+    for (std::size_t i = 0; i < 6; ++i) inertia[i] = t[i].get<double>();
+  }
+  // Positive definite only: the study's scene sets moments that break the triangle inequality
+  // (I1 + I2 >= I3) of any real body, and ODE (which it ran on) accepts them.
+  if (!definite(inertia)) {
+    report(pointer + (moments ? "/moments" : "/tensor"), "must be positive definite");
+    return std::nullopt;
+  }
+  return inertia;
+}
+
 /// Bodies in file order; names unique.
 std::vector<BodyInstance> parse_bodies(const json& list, const Reporter& report,
                                        std::map<std::string, int>* index) {
@@ -52,18 +122,20 @@ std::vector<BodyInstance> parse_bodies(const json& list, const Reporter& report,
     body.mass = item.at("mass").get<double>();
     body.pose.position = vec3(item.at("position"));
     body.collides_with_ground = item.value("collides_with_ground", true);
-    if (item.contains("orientation")) {
-      const json& q = item.at("orientation");
-      Quaternion rotation{q[0].get<double>(), q[1].get<double>(), q[2].get<double>(),
-                          q[3].get<double>()};
-      const double length = std::sqrt(rotation[0] * rotation[0] + rotation[1] * rotation[1] +
-                                      rotation[2] * rotation[2] + rotation[3] * rotation[3]);
-      if (!(length > 1e-12)) {
-        report(pointer + "/orientation", "must be a non-zero quaternion (w, x, y, z)");
-      } else {
-        for (double& c : rotation) c /= length;
-        body.pose.orientation = rotation;
+    if (item.value("shape", "box") == "cylinder") {
+      body.shape = BodyShape::kCylinder;
+      if (std::abs(body.size[0] - body.size[1]) > 1e-12 * std::max(body.size[0], body.size[1])) {
+        report(pointer + "/size", "a cylinder's first two extents are its diameter and must be "
+                                  "equal (got " + number_text(body.size[0]) + " and " +
+                                  number_text(body.size[1]) + ")");
       }
+    }
+    if (item.contains("orientation") &&
+        !unit_quaternion(item.at("orientation"), &body.pose.orientation)) {
+      report(pointer + "/orientation", "must be a non-zero quaternion (w, x, y, z)");
+    }
+    if (item.contains("inertia")) {
+      body.inertia = parse_inertia(item.at("inertia"), pointer + "/inertia", report);
     }
     if (!index->emplace(body.name, static_cast<int>(i)).second) {
       report(pointer + "/name", "duplicate body name \"" + body.name + "\"");
@@ -125,8 +197,17 @@ std::vector<RobotJointSpec> parse_joints(const json& document,
     } else {
       joint.axis = {axis[0] / length, axis[1] / length, axis[2] / length};
     }
-    spec.lower = item.at("limits").at("lower").get<double>();
-    spec.upper = item.at("limits").at("upper").get<double>();
+    if (item.contains("limits")) {
+      spec.lower = item.at("limits").at("lower").get<double>();
+      spec.upper = item.at("limits").at("upper").get<double>();
+    } else if (joint.type == JointType::kRevolute) {
+      joint.cyclic = true;
+      spec.lower = -HUGE_VAL;
+      spec.upper = HUGE_VAL;
+    } else {
+      report(pointer, "missing required key \"limits\" (only a revolute joint may go without "
+                      "limits: it is then cyclic)");
+    }
     if (spec.lower > spec.upper) {
       report(pointer + "/limits", "lower (" + number_text(spec.lower) + ") must be <= upper (" +
                                       number_text(spec.upper) + ")");
@@ -143,8 +224,13 @@ std::vector<RobotJointSpec> parse_joints(const json& document,
       }
     }
     joint.locked = item.value("locked", false);
+    joint.held = item.value("held", false);
+    if (joint.locked && joint.held) {
+      report(pointer + "/held", "a joint is either locked (rigid) or held (by its actuator), "
+                                "not both");
+    }
     spec.locked_position = item.value("locked_position", 0.0);
-    if (joint.locked && spec.lower <= spec.upper &&
+    if ((joint.locked || joint.held) && spec.lower <= spec.upper &&
         (spec.locked_position < spec.lower || spec.locked_position > spec.upper)) {
       report(pointer + "/locked_position", "must lie within the limits [" +
                                                number_text(spec.lower) + ", " +
@@ -247,6 +333,13 @@ std::vector<int> parse_controlled(const json& list, const std::vector<RobotJoint
     }
     if (joints[found->second].joint.locked) {
       report(pointer, "joint \"" + name + "\" is locked; a controlled joint must not be locked");
+    } else if (joints[found->second].joint.held) {
+      report(pointer, "joint \"" + name + "\" is held at a set position; a controlled joint "
+                      "must not be held");
+    } else if (!std::isfinite(joints[found->second].target_lower) ||
+               !std::isfinite(joints[found->second].target_upper)) {
+      report(pointer, "joint \"" + name + "\" is cyclic (no limits); a controlled cyclic joint "
+                      "needs a \"target_range\"");
     }
     controlled.push_back(found->second);
   }
@@ -289,10 +382,10 @@ MorphologyEffect parse_effect(const json& item, const std::string& pointer,
     effect.joints.push_back(name);
     const RobotJointSpec& joint = joints[found->second];
     if (effect.kind == MorphologyEffect::Kind::kLockedPosition) {
-      if (!joint.joint.locked) {
+      if (!joint.joint.locked && !joint.joint.held) {
         report(where, "joint \"" + name +
-                          "\" is not locked; a locked_position effect needs a "
-                          "locked joint");
+                          "\" is neither locked nor held; a locked_position effect needs a "
+                          "locked or held joint");
       } else if (spec.min < joint.lower || spec.max > joint.upper) {
         report(where, "the parameter's range [" + number_text(spec.min) + ", " +
                           number_text(spec.max) + "] must lie within joint \"" + name +
@@ -351,6 +444,43 @@ std::vector<MorphologyParameterSpec> parse_parameters(const json& document,
   return parameters;
 }
 
+/// Body pairs (first < second, new indices) that never collide: those joined by a joint, then
+/// the file's self_collision_exclude pairs; sorted, no duplicates.
+std::vector<std::pair<int, int>> collision_exclusions(const json& document,
+                                                      const std::map<std::string, int>& bodies,
+                                                      const std::vector<int>& new_index,
+                                                      const std::vector<RobotJointSpec>& joints,
+                                                      const Reporter& report) {
+  std::set<std::pair<int, int>> pairs;
+  auto add = [&](int a, int b) {
+    if (a >= 0 && b >= 0) pairs.insert({std::min(a, b), std::max(a, b)});
+  };
+  for (const RobotJointSpec& spec : joints) add(spec.joint.parent, spec.joint.child);
+  if (document.contains("self_collision_exclude")) {
+    const json& list = document.at("self_collision_exclude");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      int ends[2] = {-1, -1};
+      for (std::size_t k = 0; k < 2; ++k) {
+        const std::string name = list[i][k].get<std::string>();
+        const auto found = bodies.find(name);
+        if (found == bodies.end()) {
+          report(append_pointer(append_pointer("/self_collision_exclude", i), k),
+                 "no body named \"" + name + "\"");
+        } else {
+          ends[k] = new_index[found->second];
+        }
+      }
+      if (ends[0] >= 0 && ends[0] == ends[1]) {
+        report(append_pointer("/self_collision_exclude", i),
+               "names the same body twice; a pair needs two bodies");
+      } else if (ends[0] >= 0 && ends[1] >= 0) {
+        add(ends[0], ends[1]);
+      }
+    }
+  }
+  return {pairs.begin(), pairs.end()};
+}
+
 }  // namespace
 
 RobotModel::Data parse_robot(const json& document, const std::string& file,
@@ -361,9 +491,6 @@ RobotModel::Data parse_robot(const json& document, const std::string& file,
   data.file = file;
   data.document = document;
   data.start_height = document.at("start_height").get<double>();
-  if (document.value("self_collision", false)) {
-    report("/self_collision", "only false is supported (contacts are robot-ground only)");
-  }
   std::map<std::string, int> body_index;
   std::vector<BodyInstance> bodies = parse_bodies(document.at("bodies"), report, &body_index);
   std::vector<RobotJointSpec> joints = parse_joints(document, body_index, report);
@@ -398,6 +525,9 @@ RobotModel::Data parse_robot(const json& document, const std::string& file,
   }
   data.tracked_point.body = new_index[data.tracked_point.body];
   data.joints = std::move(joints);
+  data.self_collision = document.value("self_collision", false);
+  data.collision_exclusions =
+      collision_exclusions(document, body_index, new_index, data.joints, report);
   return data;
 }
 

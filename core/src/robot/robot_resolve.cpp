@@ -119,7 +119,8 @@ RobotInstance RobotModel::resolve(const MorphologyParameters& values) const {
   std::vector<double> position(data.joints.size(), 0.0);
   std::vector<double> scale(data.joints.size(), 1.0);
   for (std::size_t j = 0; j < data.joints.size(); ++j) {
-    if (data.joints[j].joint.locked) position[j] = data.joints[j].locked_position;
+    const JointInstance& joint = data.joints[j].joint;
+    if (joint.locked || joint.held) position[j] = data.joints[j].locked_position;
   }
   double start_height = data.start_height;
   auto joint_index = [&](const std::string& name) {
@@ -181,6 +182,8 @@ RobotInstance RobotModel::resolve(const MorphologyParameters& values) const {
     robot.controlled.push_back(TargetRange{j, lower - position[j], upper - position[j]});
   }
   robot.tracked_point = data.tracked_point;
+  robot.self_collision = data.self_collision;
+  robot.collision_exclusions = data.collision_exclusions;
   return robot;
 }
 
