@@ -67,7 +67,7 @@ TEST_CASE("principal moments with a frame become the body-frame tensor R diag(m)
 
 TEST_CASE("moments that break the triangle inequality are accepted, as ODE accepts them") {
   nlohmann::json doc = featured_robot();
-  doc["bodies"][1]["inertia"] = {{"moments", {1.13e-3, 3.47e-3, 5.47e-3}}};  // the study's arm
+  doc["bodies"][1]["inertia"] = nlohmann::json::parse(R"({"moments": [1.13e-3, 3.47e-3, 5.47e-3]})");
   CHECK(RobotModel::check(doc, "f.json").empty());
 }
 
@@ -135,9 +135,9 @@ TEST_CASE("self-collision excludes bodies joined by a joint and the listed pairs
 
 TEST_CASE("every problem of the new keys is reported with its pointer") {
   nlohmann::json doc = featured_robot();
-  doc["bodies"][1]["inertia"] = {{"tensor", {1e-4, 1e-4, 1e-4, 2e-4, 0, 0}}};
+  doc["bodies"][1]["inertia"] = nlohmann::json::parse(R"({"tensor": [1e-4, 1e-4, 1e-4, 2e-4, 0, 0]})");
   doc["joints"][2]["locked"] = true;
-  doc["self_collision_exclude"] = {{"head", "tail"}};
+  doc["self_collision_exclude"] = nlohmann::json::parse(R"([["head", "tail"]])");
   const auto problems = RobotModel::check(doc, "f.json");
   std::string text;
   for (const auto& p : problems) text += p.pointer + ": " + p.message + "\n";

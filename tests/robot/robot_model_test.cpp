@@ -9,7 +9,7 @@ using robot_test::quadruped;
 
 TEST_CASE("the quadruped file loads with 13 bodies, 12 joints and 8 controlled joints") {
   const morphodev::RobotInstance robot = quadruped().resolve({});
-  CHECK(quadruped().name() == "quadruped_8dof");
+  CHECK(quadruped().name() == "quadruped_8dof_v0");
   CHECK(robot.bodies.size() == 13);
   CHECK(robot.joints.size() == 12);
   REQUIRE(robot.controlled.size() == 8);

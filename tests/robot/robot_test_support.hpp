@@ -12,10 +12,10 @@
 
 namespace robot_test {
 
-/// The study's quadruped from experiments/robots.
+/// The first quadruped (experiments/robots/quadruped_8dof_v0.json), whose geometry these tests pin.
 inline const morphodev::RobotModel& quadruped() {
   static const morphodev::RobotModel model = morphodev::RobotModel::load(
-      std::string(MORPHODEV_SOURCE_DIR) + "/experiments/robots/quadruped_8dof.json");
+      std::string(MORPHODEV_SOURCE_DIR) + "/experiments/robots/quadruped_8dof_v0.json");
   return model;
 }
 
