@@ -226,7 +226,8 @@ def species_sizes(experiments, out_dir, stem="species_sizes"):
         ax.set_ylim(0, table.sum(axis=1).max())
         ax.set_title(f"{style.label(exp.name)}, run {run}: {table.shape[1]} species in all, "
                      f"{counts.min()}–{counts.max()} at a time", fontsize=9)
-        ax.set_xlim(table.index.min(), table.index.max())
+    last = max(int(df["generation"].max()) for _, _, df in panels)
+    axes[-1, 0].set_xlim(0, max(last, 1))
     axes[-1, 0].set_xlabel("Generation")
     fig.suptitle("Species sizes per generation (stacked; one colour per species)", fontsize=10)
     return style.save(fig, out_dir, stem)
