@@ -111,10 +111,12 @@ int bench_fidelity(const BenchFidelityOptions& options) {
       options.reference.empty() ? nlohmann::json::object()
                                 : parse_object(options.reference, "--reference")};
   std::vector<std::string> labels{"reference " + settings[0].dump()};
+  std::vector<nlohmann::json> settings_only{settings[0]};
   for (const std::string& s : options.settings) {
     nlohmann::json overrides = settings[0];
     overrides.update(parse_object(s, "--setting"));
     settings.push_back(overrides);
+    settings_only.push_back(parse_object(s, "--setting"));
     labels.push_back(parse_object(s, "--setting").dump());
   }
   // evaluators[folder][setting]
@@ -127,7 +129,24 @@ int bench_fidelity(const BenchFidelityOptions& options) {
     for (size_t s = 0; s < settings.size(); ++s) {
       ExperimentConfig c = config;
       nlohmann::json merged = c.physics.params;
-      merged.update(settings[s]);
+      // "plugin" names another physics backend; its parameters then start from its defaults.
+      const nlohmann::json given = s == 0 ? settings[0] : settings_only[s];
+      if (given.contains("plugin")) {
+        if (!given["plugin"].is_string()) throw InputError("", "--setting", "plugin: a name");
+        c.physics.plugin = given["plugin"].get<std::string>();
+        merged = given;
+        merged.erase("plugin");
+      } else {
+        merged.update(settings[s]);
+      }
+      // "physics_step" is the experiment's step size, not a plugin parameter.
+      if (merged.contains("physics_step")) {
+        if (!merged["physics_step"].is_number() || !(merged["physics_step"].get<double>() > 0)) {
+          throw InputError("", "--setting", "physics_step: a step size in seconds > 0");
+        }
+        c.evaluation.physics_step = merged["physics_step"].get<double>();
+        merged.erase("physics_step");
+      }
       c.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, c.physics.plugin, merged,
                                                     "--setting", "/physics");
       row.push_back(std::make_unique<Evaluator>(c, plugins));
@@ -254,7 +273,9 @@ void add_bench_fidelity_command(CLI::App& bench, Action& action) {
                       "evolved populations")
       ->required();
   command->add_option("--setting", options->settings,
-                      "A JSON object of physics parameters to compare (repeatable)");
+                      "A JSON object of physics parameters to compare, applied over the "
+                      "reference; \"physics_step\" sets the step size, \"plugin\" another backend "
+                      "with its own parameters (repeatable)");
   command->add_option("--reference", options->reference,
                       "JSON object of physics parameters for the reference (default: the "
                       "experiments' own)");
