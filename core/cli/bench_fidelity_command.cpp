@@ -17,6 +17,7 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -177,15 +178,32 @@ int bench_fidelity(const BenchFidelityOptions& options) {
   }
   const size_t population_subjects = subjects.size();
   for (const std::string& given : options.champions) {
+    // FILE=FITNESS[@GENERATION[@K]]: replayed at GENERATION's morphology (default: the file's)
+    // under the experiment of the K-th results folder (1-based, default 1).
     const size_t eq = given.rfind('=');
-    if (eq == std::string::npos) throw InputError("", "--champion", "FILE=FITNESS, got " + given);
+    if (eq == std::string::npos) {
+      throw InputError("", "--champion", "FILE=FITNESS[@GENERATION[@K]], got " + given);
+    }
     const fs::path file = given.substr(0, eq);
-    const double target = std::stod(given.substr(eq + 1));
+    std::vector<std::string> parts;
+    std::stringstream rest(given.substr(eq + 1));
+    for (std::string part; std::getline(rest, part, '@');) parts.push_back(part);
     Champion champion = read_champion(file);
-    // A champion is replayed under the first results folder's experiment.
-    if (evaluators.empty()) throw InputError("", "--champion", "a results folder first");
-    subjects.push_back(Subject{evaluators[0][0].get(), std::move(champion.genome),
-                               champion.generation, target, file.string()});
+    size_t folder = 0;
+    int generation = champion.generation;
+    double target = 0.0;
+    try {
+      target = std::stod(parts.at(0));
+      if (parts.size() > 1) generation = std::stoi(parts[1]);
+      if (parts.size() > 2) folder = static_cast<size_t>(std::stoi(parts[2]) - 1);
+    } catch (const std::exception&) {
+      throw InputError("", "--champion", "FILE=FITNESS[@GENERATION[@K]], got " + given);
+    }
+    if (folder >= evaluators.size()) {
+      throw InputError("", "--champion", "K must name one of the results folders, got " + given);
+    }
+    subjects.push_back(Subject{evaluators[folder][0].get(), std::move(champion.genome), generation,
+                               target, file.string()});
   }
   if (subjects.empty()) throw InputError("", "RESULTS", "no checkpoints or champions found");
 
@@ -280,8 +298,9 @@ void add_bench_fidelity_command(CLI::App& bench, Action& action) {
                       "JSON object of physics parameters for the reference (default: the "
                       "experiments' own)");
   command->add_option("--champion", options->champions,
-                      "FILE=FITNESS: a champion or genome file and the fitness it should reach "
-                      "(repeatable), replayed under the first results folder's experiment");
+                      "FILE=FITNESS[@GENERATION[@K]]: a champion or genome file and the fitness "
+                      "it should reach, replayed at the generation's morphology (default: the "
+                      "file's) under the K-th results folder's experiment (default 1); repeatable");
   command->add_option("--per-run", options->per_run, "Genomes taken from each run's checkpoint")
       ->capture_default_str();
   command->add_option("--threads", options->threads, "Threads (0: all cores)");
