@@ -99,6 +99,15 @@ TEST_CASE("the evaluation key follows what the network reads and the morphology"
   // Another body is another evaluation.
   CHECK_FALSE(evaluation_key({{"leg_extension", 0.06}}, genome) == key);
   CHECK_FALSE(evaluation_key({}, genome) == key);
+  // Without neuron biases in the activation, genomes differing only in a bias are one network.
+  neat::Genome biased;
+  for (neat::NeuronGene n : genome.neurons()) {
+    if (n.type == neat::NeuronType::output) n.bias += 0.5;
+    biased.add_neuron(n);
+  }
+  for (const neat::LinkGene& l : genome.links()) biased.add_link(l);
+  CHECK_FALSE(evaluation_key(body, biased) == key);
+  CHECK(evaluation_key(body, biased, false) == evaluation_key(body, genome, false));
 }
 
 TEST_CASE("the fitness cache compares bytes on a hit and keeps only recent entries") {

@@ -66,7 +66,8 @@ void for_each_index(std::size_t n, const Body& body) {
 
 }  // namespace
 
-EvaluationKey evaluation_key(const MorphologyParameters& morphology, const neat::Genome& genome) {
+EvaluationKey evaluation_key(const MorphologyParameters& morphology, const neat::Genome& genome,
+                             bool neuron_bias) {
   EvaluationKey key;
   for (const auto& [name, value] : morphology) {
     key.bytes += name;
@@ -74,7 +75,7 @@ EvaluationKey evaluation_key(const MorphologyParameters& morphology, const neat:
     key.bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
   }
   key.bytes += '\0';
-  key.bytes += neat::Network(genome).phenotype();
+  key.bytes += neat::Network(genome, neuron_bias).phenotype();
   key.hash = fnv1a(key.bytes);
   return key;
 }
@@ -182,7 +183,10 @@ std::vector<EvaluationResult> evaluate_generation(const Evaluator& evaluator,
   }
   cache->begin_generation();
   std::vector<EvaluationKey> keys(n);
-  for_each_index(n, [&](std::size_t i) { keys[i] = evaluation_key(morphology, genomes[i]); });
+  const bool neuron_bias = evaluator.config().neat.neuron_bias_in_activation;
+  for_each_index(n, [&](std::size_t i) {
+    keys[i] = evaluation_key(morphology, genomes[i], neuron_bias);
+  });
   // source[i]: the genome whose simulation gives i's result (i itself when simulated).
   std::vector<std::size_t> source(n);
   std::vector<bool> cached(n, false);

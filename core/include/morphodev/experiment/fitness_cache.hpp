@@ -31,8 +31,10 @@ struct EvaluationKey {
   bool operator==(const EvaluationKey& o) const { return bytes == o.bytes; }
 };
 
-/// The key of evaluating `genome` on the body given by `morphology`.
-EvaluationKey evaluation_key(const MorphologyParameters& morphology, const neat::Genome& genome);
+/// The key of evaluating `genome` on the body given by `morphology`, with the network built as
+/// the evaluator builds it (`neuron_bias`: NeatParameters::neuron_bias_in_activation).
+EvaluationKey evaluation_key(const MorphologyParameters& morphology, const neat::Genome& genome,
+                             bool neuron_bias = true);
 
 /// A 64-bit FNV-1a hash of the evaluation context: everything an evaluation depends on that is
 /// fixed for an experiment (the robot file's text; robot, physics, development, fitness,
