@@ -4,7 +4,8 @@ find_package(Threads REQUIRED)
 add_executable(test_physics_conformance
   conformance_main.cpp
   conformance_context.cpp
-  conformance_test.cpp)
+  conformance_test.cpp
+  robot_features_test.cpp)
 target_link_libraries(test_physics_conformance PRIVATE Catch2::Catch2 morphodev::core
                                                        Threads::Threads)
 target_compile_options(test_physics_conformance PRIVATE ${MORPHODEV_WARNINGS})

@@ -48,6 +48,16 @@ std::unique_ptr<Simulation> simulate(const RobotInstance& robot, const nlohmann:
   return backend(params)->create(robot, settings);
 }
 
+double predicted_held_sag(double load, const ServoInstance& servo) {
+  const nlohmann::json p = registry().resolve_parameters(PluginKind::kPhysics, plugin_name(),
+                                                         nlohmann::json::object(),
+                                                         "physics conformance", "/physics");
+  if (p.contains("servo_velocity_gain_linear")) {
+    return load / (p.at("servo_velocity_gain_linear").get<double>() * servo.gain);
+  }
+  return p.value("cfm", 0.0) * load / servo.gain;
+}
+
 const Observation& run_steps(Simulation& simulation, int count) {
   for (int i = 0; i < count; ++i) simulation.step();
   return simulation.observe();

@@ -38,6 +38,11 @@ const Observation& run_steps(Simulation& simulation, int count);
 /// hand-built fixture with the same geometry.
 RobotInstance quadruped_robot(double extension, double range_scale = 1.0);
 
+/// The sag the plugin under test predicts for a servo-held prismatic joint carrying `load` N:
+/// physics.ode's motor is a velocity constraint softened by the world CFM (speed error CFM F),
+/// so gain x = CFM F; physics.simbody's servo force is k_v (gain x), so x = F / (k_v gain).
+double predicted_held_sag(double load, const ServoInstance& servo);
+
 /// Which quadruped quadruped_robot() returns ("robot file" or "fixture").
 std::string quadruped_source();
 

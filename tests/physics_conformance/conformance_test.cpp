@@ -25,6 +25,16 @@ void measure(const char* what, double value) {
   std::printf("[measure] %s %s = %.6g\n", plugin_name().c_str(), what, value);
 }
 
+// Height of the torso centre above the lowest point of the robot at its start pose: where a
+// robot standing on its feet at the start pose settles.
+double standing_height(const RobotInstance& robot) {
+  double lowest = robot.bodies[0].pose.position[2];
+  for (const BodyInstance& b : robot.bodies) {
+    lowest = std::min(lowest, b.pose.position[2] - b.size[2] / 2.0);  // axis-aligned boxes
+  }
+  return robot.bodies[0].pose.position[2] - lowest;
+}
+
 // Torso position after standing with all targets 0 for `seconds`.
 Vec3 standing_torso(double extension, double seconds) {
   const RobotInstance robot = quadruped_robot(extension);
@@ -96,9 +106,10 @@ TEST_CASE("dropped quadruped settles at the height its geometry predicts and sta
   const Observation& later = run_steps(*sim, 3 * kStepsPerSecond);
   REQUIRE(later.sane);
   const double drift = horizontal_distance(later.bodies[0].pose.position, settled);
-  measure("settle height error [m]", settled[2] - 0.100);
+  const double predicted = standing_height(robot);
+  measure("settle height error [m]", settled[2] - predicted);
   measure("drift over 3 s [m]", drift);
-  CHECK(settled[2] == Approx(0.100).margin(0.005));  // torso centre 0.100 m, +-5 mm
+  CHECK(settled[2] == Approx(predicted).margin(0.005));  // +-5 mm
   CHECK(drift < 0.001);                              // < 1 mm in 3 s
 }
 

@@ -145,3 +145,42 @@ TEST_CASE("every problem of the new keys is reported with its pointer") {
   CHECK(text.find("/joints/2/held: a joint is either locked") != std::string::npos);
   CHECK(text.find("/self_collision_exclude/0/1: no body named \"tail\"") != std::string::npos);
 }
+
+TEST_CASE("the study's quadruped has the scene's sides, axis signs, head and start height") {
+  const RobotModel model = RobotModel::load(std::string(MORPHODEV_SOURCE_DIR) +
+                                            "/experiments/robots/quadruped_8dof.json");
+  for (const double e : {0.0, 0.075}) {
+    const RobotInstance robot = model.resolve({{"leg_extension", e}});
+    CHECK(robot.self_collision);
+    CHECK(robot.bodies[0].pose.position[2] == Approx(0.089 + e));
+    for (const char* limb : {"0", "1", "3", "4"}) {
+      const bool right = limb[0] == '0' || limb[0] == '1';
+      const bool front = limb[0] == '0' || limb[0] == '3';
+      const auto& arm = robot.joints[joint_index(robot, std::string("arm") + limb)];
+      const auto& leg = robot.joints[joint_index(robot, std::string("leg") + limb)];
+      const auto& ext = robot.joints[joint_index(robot, std::string("ext") + limb)];
+      CHECK(arm.anchor[1] == Approx(right ? -0.086 : 0.086));
+      CHECK(arm.anchor[0] == Approx(front ? 0.145 : -0.145));
+      CHECK(arm.axis[2] == (right ? 1.0 : -1.0));  // a positive angle swings the limb forward
+      CHECK(leg.axis[0] == -1.0);
+      CHECK(leg.anchor[1] == Approx(right ? -0.159 : 0.159));
+      CHECK(arm.cyclic);
+      CHECK(leg.cyclic);
+      CHECK(ext.held);
+      CHECK(ext.servo.max_effort == 50.0);
+      CHECK(arm.servo.gain == 20.0);
+      CHECK(arm.servo.max_effort == 2.5);
+      CHECK(arm.servo.max_speed == Approx(2 * std::acos(-1.0)));
+      const auto& foot = robot.bodies[body_index(robot, std::string("foot") + limb)];
+      CHECK(foot.pose.position[1] == Approx(right ? -0.177 : 0.177));
+      CHECK(foot.pose.position[2] - foot.size[2] / 2 == Approx(0.0005).margin(1e-12));
+    }
+    const auto& head = robot.bodies[robot.tracked_point.body];
+    CHECK(head.name == "head");
+    CHECK(head.mass == 0.0031);
+    CHECK(head.pose.position[0] == Approx(0.160));
+    CHECK(robot.controlled.size() == 8);
+    CHECK(robot.joints[robot.controlled[0].joint].name == "arm0");
+    CHECK(robot.joints[robot.controlled[7].joint].name == "leg4");
+  }
+}

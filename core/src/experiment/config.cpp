@@ -125,6 +125,7 @@ void read_evaluation(const json& e, EvaluationConfig* evaluation) {
   evaluation->duration = e.at("duration").get<double>();
   evaluation->physics_step = e.at("physics_step").get<double>();
   evaluation->fitness_floor = e.at("fitness_floor").get<double>();
+  evaluation->warmup = e.at("warmup").get<double>();
 }
 
 /// Runs the development strategy over the run and resolves the robot with what it sets.
@@ -212,6 +213,12 @@ ExperimentConfig parse_experiment_into(const json& document, const fs::path& fil
                            detail::number_text(period) + "), got " +
                            detail::number_text(config.evaluation.duration)});
     }
+    if (config.evaluation.warmup != 0.0 && !is_multiple(config.evaluation.warmup, step)) {
+      found.push_back({name, "/evaluation/warmup",
+                       "must be 0 or a positive multiple of evaluation.physics_step (" +
+                           detail::number_text(step) + "), got " +
+                           detail::number_text(config.evaluation.warmup)});
+    }
   }
   if (ok("neat")) {
     try {
@@ -258,7 +265,8 @@ json ExperimentConfig::to_json() const {
                      {"output_mapping", controller.output_mapping}};
   j["evaluation"] = {{"duration", evaluation.duration},
                      {"physics_step", evaluation.physics_step},
-                     {"fitness_floor", evaluation.fitness_floor}};
+                     {"fitness_floor", evaluation.fitness_floor},
+                     {"warmup", evaluation.warmup}};
   j["neat"] = neat.to_json();
   j["output"] = output.string();
   return j;

@@ -69,6 +69,13 @@ EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
   const Observation& first = simulation->observe();
   fitness->reset(robot, first);
   if (observer != nullptr) observer->on_observation(robot, first);
+  const int warmup_steps =
+      static_cast<int>(std::lround(config_.evaluation.warmup / settings.step));
+  if (warmup_steps > 0) {  // the start pose held before control begins
+    simulation->set_targets(targets);
+    for (int s = 0; s < warmup_steps; ++s) simulation->step();
+    result.physics_steps += warmup_steps;
+  }
   for (int k = 0; k < control_steps_; ++k) {
     if (controller.flush_per_step) network.flush();
     inputs[0] = controller.input_amplitude * std::sin(controller.input_phase_step * k);

@@ -4,6 +4,7 @@
 /// Hunt-Crossley contact between corner spheres of the robot's boxes and the ground plane z = 0,
 /// all spheres in one Simbody force element.
 
+#include <utility>
 #include <vector>
 
 #include <Simbody.h>
@@ -34,12 +35,30 @@ struct ContactMaterial {
   double transition_velocity = 0.05;
 };
 
+/// A box of the robot that other bodies' spheres can touch (self-collision).
+struct ContactBox {
+  /// The Simbody body carrying the box.
+  SimTK::MobilizedBody body;
+  /// Pose of the box centre in that body's frame.
+  SimTK::Transform frame;
+  /// Half extents.
+  SimTK::Vec3 half;
+  /// Sphere centres at the box's 8 corners, in the body frame.
+  std::vector<SimTK::Vec3> corners;
+};
+
 /// Local linearisation of one active contact, for a linearly implicit integrator.
 struct ContactJacobian {
   /// Body index of the sphere.
   SimTK::MobilizedBodyIndex body;
-  /// Contact point (lowest point of the sphere) in the body frame.
+  /// Contact point in the body frame.
   SimTK::Vec3 station;
+  /// The body touched (Ground for the ground plane).
+  SimTK::MobilizedBodyIndex other = SimTK::GroundIndex;
+  /// The contact point in the other body's frame.
+  SimTK::Vec3 other_station{0};
+  /// Contact normal (world), from the other body towards the sphere.
+  SimTK::Vec3 normal{0, 0, 1};
   /// d(normal force)/d(penetration) in N/m.
   double normal_stiffness = 0.0;
   /// d(normal force)/d(penetration rate) in N s/m.
@@ -57,6 +76,12 @@ class ContactForce final : public SimTK::Force::Custom::Implementation {
 
   /// Adds a sphere.
   void add_sphere(const SimTK::MobilizedBody& body, const SimTK::Vec3& centre);
+
+  /// Adds a box for self-collision; returns its index.
+  int add_box(const ContactBox& box);
+
+  /// Lets the corner spheres of box a touch box b and those of b touch a.
+  void add_pair(int a, int b) { pairs_.emplace_back(a, b); }
 
   /// Number of spheres.
   int size() const { return static_cast<int>(spheres_.size()); }
@@ -79,9 +104,26 @@ class ContactForce final : public SimTK::Force::Custom::Implementation {
     SimTK::MobilizedBody body;
     std::vector<SimTK::Vec3> centres;
   };
+  /// One sphere of one box pressing into another box.
+  struct SelfContact {
+    int sphere_box = 0;
+    int box = 0;
+    SimTK::Vec3 point;   // on the touched box's surface, world
+    SimTK::Vec3 normal;  // world, from the touched box towards the sphere
+    double depth = 0.0;
+  };
+  /// Every sphere-box penetration of the allowed pairs in this state (realised to Position).
+  void self_contacts(const SimTK::State& state, std::vector<SelfContact>& out) const;
+  /// Hertz, Hunt-Crossley and friction force on the sphere for a penetration depth, normal and
+  /// relative velocity at the contact point.
+  SimTK::Vec3 force(double depth, const SimTK::Vec3& normal, const SimTK::Vec3& velocity) const;
+
   ContactMaterial material_;
   double hertz_ = 0.0;  // (4/3) k sqrt(R k)
   std::vector<BodySpheres> spheres_;
+  std::vector<ContactBox> boxes_;
+  std::vector<std::pair<int, int>> pairs_;
+  mutable std::vector<SelfContact> scratch_;
 };
 
 }  // namespace morphodev::simbody

@@ -27,7 +27,6 @@ Eigen::VectorXd ImplicitEuler::solve_with_servos(double h) {
   // the diagonal); a servo whose implicit torque would exceed max_effort is held at +-max_effort.
   // udot (in rhs_) already holds the explicit torque, so each servo's rhs is corrected by
   // h (torque wanted - explicit torque).
-  const double kv = model_.servo_velocity_gain;
   const std::vector<ServoChannel>& channels = model_.servos->channels();
   const size_t count = channels.size();
   saturated_.assign(count, 0);
@@ -42,6 +41,7 @@ Eigen::VectorXd ImplicitEuler::solve_with_servos(double h) {
         servo_rhs_[i] += h * (limit - servo_torque_[c]);
       } else {
         // torque(u_new) = k_v (target - u0 - du) = explicit torque - k_v du.
+        const double kv = channels[c].velocity_gain;
         servo_rhs_[i] += h * (kv * (channels[c].target_speed - u0_[i]) - servo_torque_[c]);
         servo_a_(i, i) += h * kv;
       }
@@ -55,7 +55,7 @@ Eigen::VectorXd ImplicitEuler::solve_with_servos(double h) {
     for (size_t c = 0; c < count; ++c) {
       if (saturated_[c] != 0) continue;
       const int i = servo_index_[c];
-      const double torque = kv * (channels[c].target_speed - u0_[i] - du[i]);
+      const double torque = channels[c].velocity_gain * (channels[c].target_speed - u0_[i] - du[i]);
       if (std::abs(torque) > channels[c].max_effort) {
         saturated_[c] = torque > 0 ? 1 : -1;
         changed = true;
@@ -83,15 +83,15 @@ void ImplicitEuler::step(SimTK::State& state, double h) {
   a_ = dense(mass_);
   rhs_ = h * (a_ * udot_);
   // Servos, torque = clamp(k_v (target - u), +-max_effort): see solve_with_servos().
-  const double kv = model_.servo_velocity_gain;
   const std::vector<ServoChannel>& channels = model_.servos->channels();
   servo_index_.resize(channels.size());
   servo_torque_.resize(channels.size());
   for (size_t c = 0; c < channels.size(); ++c) {
     const int i = channels[c].body.getFirstUIndex(state);
     servo_index_[c] = i;
-    servo_torque_[c] = std::clamp(kv * (channels[c].target_speed - u[i]), -channels[c].max_effort,
-                                  channels[c].max_effort);
+    servo_torque_[c] =
+        std::clamp(channels[c].velocity_gain * (channels[c].target_speed - u[i]),
+                   -channels[c].max_effort, channels[c].max_effort);
   }
   // Joint limit stops: f = -k x (1 + d qdot) beyond a limit.
   for (const ModelJoint& joint : model_.joints) {
@@ -111,12 +111,34 @@ void ImplicitEuler::step(SimTK::State& state, double h) {
   if (!contacts_.empty()) {
     contact_bodies_.clear();
     contact_stations_.clear();
+    bool two_body = false;
     for (const ContactJacobian& c : contacts_) {
       contact_bodies_.push_back(c.body);
       contact_stations_.push_back(c.station);
+      two_body = two_body || c.other != SimTK::GroundIndex;
     }
     matter.calcStationJacobian(state, contact_bodies_, contact_stations_, jacobian_);
-    const Eigen::MatrixXd j = dense(jacobian_);
+    Eigen::MatrixXd j = dense(jacobian_);
+    if (two_body) {
+      // Relative velocity of the two contact points, in the (t1, t2, n) frame of each contact.
+      contact_bodies_.clear();
+      contact_stations_.clear();
+      for (const ContactJacobian& c : contacts_) {
+        contact_bodies_.push_back(c.other);
+        contact_stations_.push_back(c.other_station);
+      }
+      matter.calcStationJacobian(state, contact_bodies_, contact_stations_, jacobian_);
+      j -= dense(jacobian_);
+      for (size_t c = 0; c < contacts_.size(); ++c) {
+        const SimTK::UnitVec3 n(contacts_[c].normal);
+        const SimTK::UnitVec3 t1 = n.perp();
+        const SimTK::Vec3 t2 = n % t1;
+        Eigen::Matrix3d frame;
+        frame << t1[0], t1[1], t1[2], t2[0], t2[1], t2[2], n[0], n[1], n[2];
+        const Eigen::Index row = 3 * static_cast<Eigen::Index>(c);
+        j.middleRows(row, 3) = frame * j.middleRows(row, 3);
+      }
+    }
     // Weights per Jacobian row: x and y friction damping, z normal damping and stiffness.
     weights_.resize(j.rows());
     for (size_t c = 0; c < contacts_.size(); ++c) {

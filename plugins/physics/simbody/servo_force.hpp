@@ -15,6 +15,8 @@ struct ServoChannel {
   SimTK::MobilizedBody body;
   /// Maximum torque (N m) or force (N).
   double max_effort = 0.0;
+  /// Velocity gain k_v (N m s/rad or N s/m).
+  double velocity_gain = 0.0;
   /// Joint speed the servo tries to reach during the current physics step.
   double target_speed = 0.0;
 };
@@ -24,11 +26,8 @@ struct ServoChannel {
 /// integrator that Dynamics-stage results are stale.
 class ServoForce final : public SimTK::Force::Custom::Implementation {
  public:
-  /// Servos with velocity gain k_v (N m s/rad or N s/m).
-  explicit ServoForce(double velocity_gain) : velocity_gain_(velocity_gain) {}
-
-  /// Adds a channel; returns its index.
-  int add_channel(const SimTK::MobilizedBody& body, double max_effort);
+  /// Adds a channel with velocity gain k_v; returns its index.
+  int add_channel(const SimTK::MobilizedBody& body, double max_effort, double velocity_gain);
 
   /// Sets the target speed of a channel for the coming physics step.
   void set_target_speed(int channel, double speed) {
@@ -47,7 +46,6 @@ class ServoForce final : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
 
  private:
-  double velocity_gain_;
   std::vector<ServoChannel> channels_;
 };
 

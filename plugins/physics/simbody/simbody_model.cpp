@@ -19,6 +19,23 @@ SimTK::Transform start_transform(const BodyInstance& body) {
                           to_simtk(body.pose.position));
 }
 
+/// An inertia taken as given (the sum below is physical: every part is).
+struct UncheckedInertia : SimTK::Inertia {
+  explicit UncheckedInertia(const SimTK::SymMat33& m) { I_OF_F = m; }
+};
+
+/// The body's inertia made physical for Simbody, whose checks (active in Debian's build) refuse
+/// a tensor whose diagonal breaks the triangle inequality, as the study's scene's do: a moment
+/// larger than the sum of the other two is lowered to that sum.
+InertiaTensor physical_inertia(const BodyInstance& body) {
+  InertiaTensor t = body_inertia(body);
+  for (int i = 0; i < 3; ++i) {
+    const double others = t[(i + 1) % 3] + t[(i + 2) % 3];
+    if (t[i] > others) t[i] = others;
+  }
+  return t;
+}
+
 void check_body(const BodyInstance& body, size_t index) {
   const std::string where = "body " + std::to_string(index) + " '" + body.name + "'";
   if (!(body.mass > 0.0) || !std::isfinite(body.mass)) {
@@ -136,6 +153,41 @@ void add_contacts(SimbodyModel& model, const SimTK::MobilizedBody& mobod,
   }
 }
 
+/// Self-collision: spheres at the 8 corners of each body's box (a cylinder: its bounding box)
+/// against the boxes of every body it may collide with.
+void add_self_contacts(SimbodyModel& model, const RobotInstance& robot,
+                       const SimbodyParameters& p) {
+  if (p.contact_model != ContactModel::kHuntCrossley) {
+    throw std::invalid_argument(
+        "self-collision needs contact_model \"hunt_crossley\" (the corner-sphere element)");
+  }
+  const double r = p.contact_sphere_radius;
+  for (size_t b = 0; b < robot.bodies.size(); ++b) {
+    ContactBox box;
+    box.body = model.bodies[b];
+    box.frame = model.offsets[b];
+    box.half = to_simtk(robot.bodies[b].size) / 2.0;
+    for (int i = 0; i < 8; ++i) {
+      SimTK::Vec3 c;
+      for (int axis = 0; axis < 3; ++axis) {
+        const double sign = ((i >> axis) & 1) != 0 ? 1.0 : -1.0;
+        c[axis] = sign * std::max(box.half[axis] - r, 0.0);
+      }
+      box.corners.push_back(box.frame * c);
+    }
+    model.contact_model->add_box(box);
+  }
+  for (size_t a = 0; a < robot.bodies.size(); ++a) {
+    for (size_t b = a + 1; b < robot.bodies.size(); ++b) {
+      const bool same_body =
+          model.bodies[a].getMobilizedBodyIndex() == model.bodies[b].getMobilizedBodyIndex();
+      if (!same_body && bodies_collide(robot, int(a), int(b))) {
+        model.contact_model->add_pair(int(a), int(b));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
@@ -148,7 +200,7 @@ std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
   auto model = std::make_unique<SimbodyModel>();
   model->system.setUseUniformBackground(true);
   SimTK::Force::Gravity(model->forces, model->matter, SimTK::Vec3(0, 0, settings.gravity));
-  model->servos = new ServoForce(params.servo_velocity_gain);
+  model->servos = new ServoForce();
   SimTK::Force::Custom(model->forces, model->servos);
   model->servo_velocity_gain = params.servo_velocity_gain;
   model->limit_stiffness = params.limit_stiffness;
@@ -189,20 +241,20 @@ std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
   std::vector<std::array<std::array<double, 3>, 3>> inertia(n, {{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}});
   for (size_t b = 0; b < n; ++b) {
     const BodyInstance& body = robot.bodies[b];
-    const SimTK::Vec3 half = to_simtk(body.size) / 2.0;
-    const SimTK::UnitInertia unit = SimTK::UnitInertia::brick(half[0], half[1], half[2]);
-    const double own[3] = {unit.getMoments()[0] * body.mass, unit.getMoments()[1] * body.mass,
-                           unit.getMoments()[2] * body.mass};
+    const InertiaTensor t = physical_inertia(body);
+    const double own[3][3] = {{t[0], t[3], t[4]}, {t[3], t[1], t[5]}, {t[4], t[5], t[2]}};
     const SimTK::Rotation& r = model->offsets[b].R();
     const SimTK::Vec3& c = model->offsets[b].p();
     const size_t h = host[b];
     mass[h] += body.mass;
     moment[h] += body.mass * c;
-    // R diag(own) R^T + m (|c|^2 1 - c c^T), the parallel axis theorem in the host frame.
+    // R I R^T + m (|c|^2 1 - c c^T), the parallel axis theorem in the host frame.
     for (int i = 0; i < 3; ++i) {
       for (int k = 0; k < 3; ++k) {
         double rotated = 0.0;
-        for (int a = 0; a < 3; ++a) rotated += r[i][a] * own[a] * r[k][a];
+        for (int a = 0; a < 3; ++a) {
+          for (int e = 0; e < 3; ++e) rotated += r[i][a] * own[a][e] * r[k][e];
+        }
         const double shift =
             body.mass * ((i == k ? c[0] * c[0] + c[1] * c[1] + c[2] * c[2] : 0.0) - c[i] * c[k]);
         inertia[h][i][k] += rotated + shift;
@@ -211,9 +263,9 @@ std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
   }
   auto host_body = [&](size_t h) {
     const auto& i = inertia[h];
-    const SimTK::Inertia about_origin(SimTK::Vec3(i[0][0], i[1][1], i[2][2]),
-                                      SimTK::Vec3(i[0][1], i[0][2], i[1][2]));
-    return SimTK::Body::Rigid(SimTK::MassProperties(mass[h], moment[h] / mass[h], about_origin));
+    const SimTK::SymMat33 about_origin(i[0][0], i[0][1], i[1][1], i[0][2], i[1][2], i[2][2]);
+    return SimTK::Body::Rigid(
+        SimTK::MassProperties(mass[h], moment[h] / mass[h], UncheckedInertia(about_origin)));
   };
 
   model->bodies.resize(n);
@@ -256,11 +308,15 @@ std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
     }
     mj.child = model->bodies[b];
     if (!joint.locked) {
-      SimTK::Force::MobilityLinearStop(model->forces, mj.child, SimTK::MobilizerQIndex(0),
-                                       params.limit_stiffness, params.limit_dissipation,
-                                       joint.lower, joint.upper);
+      if (!joint.cyclic) {
+        SimTK::Force::MobilityLinearStop(model->forces, mj.child, SimTK::MobilizerQIndex(0),
+                                         params.limit_stiffness, params.limit_dissipation,
+                                         joint.lower, joint.upper);
+      }
       if (joint.servo.gain > 0.0 && joint.servo.max_effort > 0.0) {
-        mj.servo = model->servos->add_channel(mj.child, joint.servo.max_effort);
+        mj.servo = model->servos->add_channel(
+            mj.child, joint.servo.max_effort,
+            slider ? params.servo_velocity_gain_linear : params.servo_velocity_gain);
       }
     }
   }
@@ -269,6 +325,7 @@ std::unique_ptr<SimbodyModel> build_model(const RobotInstance& robot,
       add_contacts(*model, model->bodies[b], model->offsets[b], robot.bodies[b], params);
     }
   }
+  if (robot.self_collision) add_self_contacts(*model, robot, params);
   model->system.realizeTopology();
   return model;
 }

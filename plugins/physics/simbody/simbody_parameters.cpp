@@ -89,6 +89,10 @@ const char* const kParametersSchema = R"schema({
     "servo_velocity_gain": {
       "description": "k_v in N m s/rad: servo torque = clamp(k_v (target speed - speed), +-max_effort)",
       "type": "number", "exclusiveMinimum": 0, "default": 10.0
+    },
+    "servo_velocity_gain_linear": {
+      "description": "k_v of prismatic joints' servos in N s/m: force = clamp(k_v (target speed - speed), +-max_effort)",
+      "type": "number", "exclusiveMinimum": 0, "default": 10000.0
     }
   }
 })schema";
@@ -147,7 +151,8 @@ SimbodyParameters parse_parameters(const nlohmann::json& params) {
                                       "constant_contact_force",
                                       "limit_stiffness",
                                       "limit_dissipation",
-                                      "servo_velocity_gain"};
+                                      "servo_velocity_gain",
+                                      "servo_velocity_gain_linear"};
   for (const auto& item : params.items()) {
     bool found = false;
     for (const char* name : known) found = found || item.key() == name;
@@ -200,6 +205,8 @@ SimbodyParameters parse_parameters(const nlohmann::json& params) {
   p.limit_stiffness = positive(params, "limit_stiffness", d.limit_stiffness, false);
   p.limit_dissipation = positive(params, "limit_dissipation", d.limit_dissipation, true);
   p.servo_velocity_gain = positive(params, "servo_velocity_gain", d.servo_velocity_gain, false);
+  p.servo_velocity_gain_linear =
+      positive(params, "servo_velocity_gain_linear", d.servo_velocity_gain_linear, false);
   return p;
 }
 

@@ -70,6 +70,9 @@ struct SimbodyParameters {
   double limit_dissipation = 1.0;
   /// Servo velocity gain k_v in N m s/rad: torque = clamp(k_v * speed error, +-max_effort).
   double servo_velocity_gain = 10.0;
+  /// Servo velocity gain of prismatic joints in N s/m (a held leg extension under 10 N sags
+  /// 10 / (k_v gain) m: 50 um at gain 20 1/s).
+  double servo_velocity_gain_linear = 1e4;
 };
 
 /// Reads validated parameters (defaults already filled in); missing keys keep the defaults.

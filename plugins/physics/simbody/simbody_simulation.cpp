@@ -121,8 +121,11 @@ void SimbodySimulation::update_servo_speeds() {
     if (mj.servo < 0) continue;
     const ServoInstance& servo = robot_.joints[j].servo;
     const double position = mj.child.getOneQ(state, SimTK::MobilizerQIndex(0));
-    const double speed =
-        std::clamp(servo.gain * (targets_[j] - position), -servo.max_speed, servo.max_speed);
+    double error = targets_[j] - position;
+    if (robot_.joints[j].cyclic) {  // the shorter way round
+      error -= 2.0 * SimTK::Pi * std::floor((error + SimTK::Pi) / (2.0 * SimTK::Pi));
+    }
+    const double speed = std::clamp(servo.gain * error, -servo.max_speed, servo.max_speed);
     model_->servos->set_target_speed(mj.servo, speed);
   }
   // The servo torques are Dynamics-stage results the integrator may have cached.

@@ -55,6 +55,9 @@ struct EvaluationConfig {
   double physics_step = 0.005;
   /// Fitness given to an evaluation whose simulation broke down (not sane, or not finite).
   double fitness_floor = 0.0;
+  /// Simulated seconds at zero targets before the first control step (the study: one 50 ms
+  /// simulation step); 0 or a multiple of physics_step. Not part of duration.
+  double warmup = 0.0;
 };
 
 /// A fully resolved experiment.

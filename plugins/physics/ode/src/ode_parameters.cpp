@@ -33,8 +33,6 @@ const char* const kParametersSchema = R"json({
       "description": "contact constraint force mixing (softness)"},
     "contact_surface_layer": {"type": "number", "minimum": 0, "maximum": 0.01, "default": 0.0001,
       "description": "penetration in m allowed without correction"},
-    "self_collision": {"type": "boolean", "default": false,
-      "description": "also collide robot bodies that no joint connects"},
     "merge_locked_joints": {"type": "boolean", "default": true,
       "description": "build bodies joined by locked joints as one ODE body"}
   }
@@ -90,7 +88,7 @@ OdeParameters parse_parameters(const nlohmann::json& params) {
   static const char* const known[] = {
       "solver",         "solver_iterations",  "sor",         "erp",         "cfm",
       "friction",       "max_contacts",       "contact_erp", "contact_cfm", "contact_surface_layer",
-      "self_collision", "merge_locked_joints"};
+      "merge_locked_joints"};
   for (const auto& item : params.items()) {
     bool found = false;
     for (const char* name : known) found = found || item.key() == name;
@@ -114,7 +112,6 @@ OdeParameters parse_parameters(const nlohmann::json& params) {
   p.contact_cfm = read_number(params, "contact_cfm", p.contact_cfm, 0.0, 1.0);
   p.contact_surface_layer =
       read_number(params, "contact_surface_layer", p.contact_surface_layer, 0.0, 0.01);
-  p.self_collision = read_bool(params, "self_collision", p.self_collision);
   p.merge_locked_joints = read_bool(params, "merge_locked_joints", p.merge_locked_joints);
   return p;
 }

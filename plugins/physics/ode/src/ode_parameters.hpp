@@ -32,8 +32,6 @@ struct OdeParameters {
   double contact_cfm = 1e-3;
   /// Penetration depth allowed without correction, in m (dWorldSetContactSurfaceLayer).
   double contact_surface_layer = 0.0001;
-  /// Also collide robot bodies that no joint connects.
-  bool self_collision = false;
   /// Build each group of bodies joined by locked joints as one ODE body (faster).
   bool merge_locked_joints = true;
 };

@@ -14,6 +14,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// x wrapped into [-pi, pi).
+double wrap_angle(double x) {
+  return x - 2.0 * kPi * std::floor((x + kPi) / (2.0 * kPi));
+}
+
 bool finite3(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -138,7 +143,8 @@ void OdeSimulation::build_bodies() {
       const BodyInstance& body = robot_.bodies[static_cast<size_t>(b)];
       const GroupMember& member = groups_.members[static_cast<size_t>(b)];
       dMass m;
-      dMassSetBoxTotal(&m, body.mass, body.size[0], body.size[1], body.size[2]);
+      const InertiaTensor i = body_inertia(body);
+      dMassSetParameters(&m, body.mass, 0.0, 0.0, 0.0, i[0], i[1], i[2], i[3], i[4], i[5]);
       if (!member.is_frame) {
         dMatrix3 r;
         const dQuaternion q{member.rotation[0], member.rotation[1], member.rotation[2],
@@ -165,9 +171,11 @@ void OdeSimulation::build_bodies() {
   }
   for (size_t b = 0; b < robot_.bodies.size(); ++b) {
     const BodyInstance& body = robot_.bodies[b];
-    if (!body.collides_with_ground && !parameters_.self_collision) continue;
+    if (!body.collides_with_ground && !robot_.self_collision) continue;
     const GroupMember& member = groups_.members[b];
-    dGeomID box = dCreateBox(robot_space_, body.size[0], body.size[1], body.size[2]);
+    dGeomID box = body.shape == BodyShape::kCylinder
+                      ? dCreateCylinder(robot_space_, body.size[0] / 2.0, body.size[2])
+                      : dCreateBox(robot_space_, body.size[0], body.size[1], body.size[2]);
     dGeomSetBody(box, ode_bodies_[static_cast<size_t>(member.group)]);
     if (!member.is_frame) {
       dGeomSetOffsetPosition(box, member.offset[0], member.offset[1], member.offset[2]);
@@ -214,12 +222,14 @@ void OdeSimulation::build_joints() {
     }
     ode_joints_[j] = id;
   }
-  for (const TargetRange& c : robot_.controlled) {
-    const JointInstance& joint = robot_.joints[static_cast<size_t>(c.joint)];
+  const auto make_servo = [&](size_t j) {
+    const JointInstance& joint = robot_.joints[j];
     Servo servo;
+    servo.index = j;
     if (!joint.locked) {
-      servo.joint = ode_joints_[static_cast<size_t>(c.joint)];
+      servo.joint = ode_joints_[j];
       servo.hinge = joint.type == JointType::kRevolute;
+      servo.cyclic = servo.hinge && joint.cyclic;
       servo.gain = joint.servo.gain;
       servo.max_speed = joint.servo.max_speed;
       if (servo.hinge) {
@@ -228,7 +238,37 @@ void OdeSimulation::build_joints() {
         dJointSetSliderParam(servo.joint, dParamFMax, joint.servo.max_effort);
       }
     }
-    servos_.push_back(servo);
+    return servo;
+  };
+  for (const TargetRange& c : robot_.controlled) servos_.push_back(make_servo(size_t(c.joint)));
+  turns_of_joint_.assign(robot_.joints.size(), -1);
+  for (size_t j = 0; j < robot_.joints.size(); ++j) {
+    const JointInstance& joint = robot_.joints[j];
+    if (joint.held && !joint.locked) held_.push_back(make_servo(j));
+    if (joint.cyclic && !joint.locked && joint.type == JointType::kRevolute) {
+      turns_of_joint_[j] = static_cast<int>(turns_.size());
+      turns_.push_back(Turns{j, dJointGetHingeAngle(ode_joints_[j]), 0.0});
+    }
+  }
+}
+
+void OdeSimulation::drive(const Servo& servo) {
+  if (servo.joint == nullptr) return;
+  double error = servo.target - joint_position(servo.index);
+  if (servo.cyclic) error = wrap_angle(error);  // the shorter way round
+  const double speed = std::clamp(servo.gain * error, -servo.max_speed, servo.max_speed);
+  if (servo.hinge) {
+    dJointSetHingeParam(servo.joint, dParamVel, speed);
+  } else {
+    dJointSetSliderParam(servo.joint, dParamVel, speed);
+  }
+}
+
+void OdeSimulation::track_turns() {
+  for (Turns& t : turns_) {
+    const double raw = dJointGetHingeAngle(ode_joints_[t.index]);
+    t.angle += wrap_angle(raw - t.last_raw);
+    t.last_raw = raw;
   }
 }
 
@@ -252,18 +292,8 @@ void OdeSimulation::step() {
   observation_stale_ = true;
   if (!sane_) return;
   prepare_thread();
-  for (const Servo& servo : servos_) {
-    if (servo.joint == nullptr) continue;
-    const double position =
-        servo.hinge ? dJointGetHingeAngle(servo.joint) : dJointGetSliderPosition(servo.joint);
-    const double speed =
-        std::clamp(servo.gain * (servo.target - position), -servo.max_speed, servo.max_speed);
-    if (servo.hinge) {
-      dJointSetHingeParam(servo.joint, dParamVel, speed);
-    } else {
-      dJointSetSliderParam(servo.joint, dParamVel, speed);
-    }
-  }
+  for (const Servo& servo : servos_) drive(servo);
+  for (const Servo& servo : held_) drive(servo);
   collide();
   {
     RandomScope random(random_state_);
@@ -274,12 +304,13 @@ void OdeSimulation::step() {
     }
   }
   dJointGroupEmpty(contact_group_);
+  track_turns();
   check_sanity();
 }
 
 void OdeSimulation::collide() {
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), ground_, this, &near_ground);
-  if (parameters_.self_collision) dSpaceCollide(robot_space_, this, &near_self);
+  if (robot_.self_collision) dSpaceCollide(robot_space_, this, &near_self);
 }
 
 void OdeSimulation::near_ground(void* data, dGeomID a, dGeomID b) {
@@ -292,9 +323,10 @@ void OdeSimulation::near_ground(void* data, dGeomID a, dGeomID b) {
 
 void OdeSimulation::near_self(void* data, dGeomID a, dGeomID b) {
   auto* self = static_cast<OdeSimulation*>(data);
-  dBodyID ba = dGeomGetBody(a);
-  dBodyID bb = dGeomGetBody(b);
-  if (ba == bb || dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  if (dGeomGetBody(a) == dGeomGetBody(b)) return;  // merged into one ODE body
+  const auto ia = reinterpret_cast<std::uintptr_t>(dGeomGetData(a));
+  const auto ib = reinterpret_cast<std::uintptr_t>(dGeomGetData(b));
+  if (!bodies_collide(self->robot_, self->geom_info_[ia].body, self->geom_info_[ib].body)) return;
   self->add_contacts(a, b);
 }
 
@@ -341,6 +373,10 @@ void OdeSimulation::check_sanity() {
 double OdeSimulation::joint_position(size_t joint) const {
   dJointID id = ode_joints_[joint];
   if (id == nullptr || robot_.joints[joint].locked) return 0.0;
+  if (turns_of_joint_[joint] >= 0) {
+    const Turns& t = turns_[static_cast<size_t>(turns_of_joint_[joint])];
+    return t.angle + wrap_angle(dJointGetHingeAngle(id) - t.last_raw);
+  }
   return robot_.joints[joint].type == JointType::kRevolute ? dJointGetHingeAngle(id)
                                                            : dJointGetSliderPosition(id);
 }

@@ -47,10 +47,18 @@ class OdeSimulation final : public Simulation {
  private:
   struct Servo {
     dJointID joint = nullptr;
+    size_t index = 0;  // robot joint
     bool hinge = true;
+    bool cyclic = false;
     double gain = 0.0;
     double max_speed = 0.0;
     double target = 0.0;
+  };
+  /// Continuous angle of a cyclic hinge (ODE's own angle wraps at +-pi).
+  struct Turns {
+    size_t index = 0;  // robot joint
+    double last_raw = 0.0;
+    double angle = 0.0;
   };
   struct GeomInfo {
     int body = 0;
@@ -64,6 +72,8 @@ class OdeSimulation final : public Simulation {
   static void near_ground(void* data, dGeomID a, dGeomID b);
   static void near_self(void* data, dGeomID a, dGeomID b);
   void add_contacts(dGeomID a, dGeomID b);
+  void drive(const Servo& servo);
+  void track_turns();
   double joint_position(size_t joint) const;
 
   RobotInstance robot_;
@@ -84,6 +94,9 @@ class OdeSimulation final : public Simulation {
   std::vector<dGeomID> ground_geoms_;  // geoms that touch the ground
   std::vector<GeomInfo> geom_info_;    // indexed by the geom's data pointer
   std::vector<Servo> servos_;          // one per controlled joint, in controller order
+  std::vector<Servo> held_;            // one per held joint, target 0
+  std::vector<Turns> turns_;           // one per cyclic hinge
+  std::vector<int> turns_of_joint_;    // robot joint -> index in turns_, or -1
   std::vector<dContact> contact_buffer_;
   dSurfaceParameters surface_{};
 

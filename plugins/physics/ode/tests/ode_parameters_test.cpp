@@ -50,5 +50,5 @@ TEST_CASE("ode parameters: bad values throw InputError naming the parameter", "[
   CHECK(pointer_of({{"solver_iterations", 2.5}}) == "/solver_iterations");
   CHECK(pointer_of({{"solver", "magic"}}) == "/solver");
   CHECK(pointer_of({{"frction", 1.0}}) == "/frction");
-  CHECK(pointer_of({{"self_collision", 1}}) == "/self_collision");
+  CHECK(pointer_of({{"merge_locked_joints", 1}}) == "/merge_locked_joints");
 }

@@ -54,15 +54,15 @@ TEST_CASE("ode simulation: robots that cannot be built are refused", "[ode]") {
   CHECK_THROWS_AS(sim.set_targets({1.0}), std::invalid_argument);
 }
 
-TEST_CASE("ode simulation: self_collision makes unjoined robot bodies collide", "[ode]") {
+TEST_CASE("ode simulation: the robot's self_collision makes unjoined robot bodies collide", "[ode]") {
   // Two free boxes, one 0.3 m above the other: with self-collision the top one lands on the
   // bottom one (centre at 0.15 m), without it falls through to the ground (0.05 m).
   RobotInstance stack = conformance::sliding_box({0, 0, 0});
   stack.bodies.push_back(conformance::box("top", {0.2, 0.2, 0.1}, 1.0, {0.0, 0.0, 0.35}));
   const auto top_height = [&](bool self_collision) {
-    ode::OdeParameters p;
-    p.self_collision = self_collision;
-    ode::OdeSimulation sim(stack, PhysicsSettings{}, p);
+    RobotInstance robot = stack;
+    robot.self_collision = self_collision;
+    ode::OdeSimulation sim(robot, PhysicsSettings{}, {});
     for (int i = 0; i < 300; ++i) sim.step();
     return sim.observe().bodies[1].pose.position[2];
   };
