@@ -1,6 +1,7 @@
 /// @file
-/// `morphodev compare EXPERIMENT --physics A,B [--genomes N] [--seed S] [--champion FILE]...
-/// [--json]`: the same genomes evaluated under the experiment on each physics backend, fitness
+/// `morphodev compare EXPERIMENT|RESULTS --physics A,B [--genomes N] [--seed S]
+/// [--champion FILE]... [--json]`: the same genomes evaluated under the experiment (a results
+/// folder: its recorded experiment and robot) on each physics backend, fitness
 /// side by side and CPU time per evaluation. Champions (run-NN/champion.json) are evaluated at
 /// the morphology of their generation: a transfer check of controllers evolved on one backend.
 
@@ -60,7 +61,12 @@ int compare(const CompareOptions& options) {
   const std::vector<std::string> names = split_names(options.physics);
   if (names.empty()) throw InputError("", "--physics", "a comma-separated list of physics plugins");
   const PluginRegistry& plugins = PluginRegistry::instance();
-  const ExperimentConfig config = load_experiment(options.experiment, plugins);
+  const bool from_results = is_experiment_results(options.experiment);
+  const ExperimentConfig config = from_results
+                                      ? load_results_experiment(options.experiment, plugins)
+                                      : load_experiment(options.experiment, plugins);
+  const std::string notice = from_results || config.robot_embedded ? robot_notice(config) : "";
+  if (!notice.empty()) std::cerr << "morphodev: " << notice << "\n";
   const Evaluator evaluator(config, plugins);
   std::vector<std::shared_ptr<PhysicsBackend>> backends;
   for (const std::string& name : names) {
@@ -142,7 +148,11 @@ void add_compare_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand(
       "compare", "The same genomes on several physics backends: fitness side by side, CPU time");
-  command->add_option("experiment", options->experiment, "Experiment file")->required();
+  command
+      ->add_option(
+          "experiment", options->experiment,
+          "Experiment file, or an experiment's results folder (its recorded robot is used)")
+      ->required();
   command->add_option("--physics", options->physics, "Comma-separated physics plugins")
       ->capture_default_str();
   command->add_option("--genomes", options->genomes, "Random minimal genomes to compare")

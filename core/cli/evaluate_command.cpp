@@ -119,6 +119,9 @@ int evaluate(const EvaluateArguments& arguments) {
       arguments.experiment.empty()
           ? load_results_experiment(sources.experiment_folder, plugins)
           : load_experiment(arguments.experiment, plugins);
+  const std::string notice =
+      arguments.experiment.empty() || config.robot_embedded ? robot_notice(config) : "";
+  if (!notice.empty()) std::cerr << "morphodev: " << notice << "\n";
   const Evaluator evaluator(config, plugins);
   const MorphologyParameters overrides = parse_settings(arguments.settings, *config.robot);
 

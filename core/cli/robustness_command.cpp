@@ -69,6 +69,8 @@ int robustness(const RobustnessArguments& arguments) {
   std::vector<Task> tasks;
   for (const fs::path& experiment : experiments) {
     const ExperimentConfig config = load_results_experiment(experiment, plugins);
+    const std::string notice = robot_notice(config);
+    if (!notice.empty()) std::cerr << "morphodev: " << notice << "\n";
     evaluators.push_back(std::make_unique<Evaluator>(config, plugins));
     const Evaluator& evaluator = *evaluators.back();
     MorphologyParameters final_morphology = config.robot->defaults();

@@ -15,3 +15,12 @@ if(MORPHODEV_WITH_MPI)
   set_tests_properties(experiment:mpi_equals_single_process PROPERTIES
     ENVIRONMENT "MORPHODEV_PLUGIN_PATH=" PROCESSORS 2)
 endif()
+
+# Results re-evaluate on the robot recorded in OUT/experiment.json after the robot file changes.
+add_test(NAME experiment:robot_file_changed
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robot_change_test.py $<TARGET_FILE:morphodev>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.json
+          ${PROJECT_SOURCE_DIR}/experiments/robots/quadruped_8dof.json
+          ${CMAKE_CURRENT_BINARY_DIR}/robot_change)
+set_tests_properties(experiment:robot_file_changed PROPERTIES
+  ENVIRONMENT "MORPHODEV_PLUGIN_PATH=;PYTHONDONTWRITEBYTECODE=1")

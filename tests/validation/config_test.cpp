@@ -62,6 +62,33 @@ TEST_CASE("the resolved experiment reloads to the same experiment") {
   CHECK(morphodev::parse_experiment(recorded, elsewhere, plugins()).to_json() == resolved);
 }
 
+TEST_CASE("a recorded robot is used and the robot file is not read") {
+  const ExperimentConfig config = morphodev::load_experiment(valid() / "growth.json", plugins());
+  json recorded = config.to_json();
+  REQUIRE(recorded.at("robot_model") == config.robot->document());
+  recorded["robot"] = (valid() / "no_such_robot.json").string();
+  recorded["robot_model"]["name"] = "recorded_quadruped";
+  const fs::path file = fs::path(MORPHODEV_BINARY_DIR) / "recorded" / "experiment.json";
+  const ExperimentConfig again = morphodev::parse_experiment(recorded, file, plugins());
+  CHECK(again.robot_embedded);
+  CHECK(!config.robot_embedded);
+  CHECK(again.robot->name() == "recorded_quadruped");
+  CHECK(again.robot_file == valid() / "no_such_robot.json");
+}
+
+TEST_CASE("a recorded robot's problems are reported under /robot_model") {
+  json recorded = morphodev::load_experiment(valid() / "growth.json", plugins()).to_json();
+  recorded["robot_model"]["bodies"][0]["mass"] = -2.0;
+  const fs::path file = fs::path(MORPHODEV_BINARY_DIR) / "recorded" / "experiment.json";
+  try {
+    morphodev::parse_experiment(recorded, file, plugins());
+    FAIL("no error");
+  } catch (const InputError& e) {
+    REQUIRE(has_pointer(e.problems(), "/robot_model/bodies/0/mass"));
+    CHECK(e.problems().front().file == file.string());
+  }
+}
+
 TEST_CASE("an experiment that extends another is merged onto it") {
   const ExperimentConfig config = morphodev::load_experiment(valid() / "extended.json", plugins());
   CHECK(config.name == "valid_extended");

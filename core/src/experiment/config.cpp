@@ -52,6 +52,7 @@ json expand_extends(const json& document, const fs::path& file, int depth,
     }
   }
   base.erase("name");  // a derived experiment never inherits its base's name
+  if (own.contains("robot")) base.erase("robot_model");  // a new robot file, not the base's copy
   base.merge_patch(own);
   return base;
 }
@@ -75,11 +76,30 @@ std::set<std::string> broken_keys(const std::vector<Problem>& problems, const st
   return keys;
 }
 
+/// The robot embedded as "robot_model"; its problems are reported at /robot_model/....
+void load_embedded_robot(const json& document, const fs::path& file, ExperimentConfig* config,
+                         std::vector<Problem>* problems) {
+  try {
+    config->robot =
+        std::make_shared<const RobotModel>(RobotModel::from_json(document.at("robot_model"), ""));
+    config->robot_embedded = true;
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) {
+      problems->push_back({file.string(), "/robot_model" + p.pointer, p.message});
+    }
+  }
+}
+
 void load_robot(const json& document, const fs::path& file, ExperimentConfig* config,
                 std::vector<Problem>* problems) {
   const fs::path given = document.at("robot").get<std::string>();
   const fs::path path =
       fs::absolute(given.is_absolute() ? given : file.parent_path() / given).lexically_normal();
+  if (document.contains("robot_model") && document.at("robot_model").is_object()) {
+    config->robot_file = path;  // kept for reference; not read
+    load_embedded_robot(document, file, config, problems);
+    return;
+  }
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     problems->push_back({file.string(), "/robot", "no such robot file: " + path.string()});
@@ -249,6 +269,7 @@ json ExperimentConfig::to_json() const {
   j["runs"] = runs;
   j["generations"] = generations;
   j["robot"] = robot_file.string();
+  if (robot) j["robot_model"] = robot->document();
   for (const auto& [key, choice] :
        {std::pair<const char*, const PluginChoice*>{"physics", &physics},
         {"development", &development},

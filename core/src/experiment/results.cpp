@@ -74,4 +74,25 @@ ExperimentConfig load_results_experiment(const fs::path& experiment,
   return parse_experiment(document, file, plugins);
 }
 
+std::string robot_notice(const ExperimentConfig& config) {
+  const std::string robot = config.robot_file.string();
+  const std::string source = config.source_file.string();
+  if (!config.robot_embedded) {
+    return "note: " + source + " records no copy of its robot (results made before morphodev " +
+           "recorded one); using the robot file " + robot + " as it is now";
+  }
+  nlohmann::json on_disk;
+  try {
+    on_disk = read_json_file(config.robot_file);
+  } catch (const InputError&) {
+    return "note: the robot file " + robot + " cannot be read; using the robot recorded in " +
+           source;
+  }
+  if (on_disk != config.robot->document()) {
+    return "note: the robot file " + robot + " has changed since " + source +
+           " was written; using the robot recorded there";
+  }
+  return "";
+}
+
 }  // namespace morphodev

@@ -249,7 +249,9 @@ void prepare_output(const fs::path& out, const nlohmann::json& resolved, const R
       throw InputError(out.string(), "", "cannot resume: no experiment.json in this folder");
     }
     nlohmann::json previous = read_json_file(experiment_file);
-    if (previous != resolved) {
+    nlohmann::json current = resolved;
+    if (!previous.contains("robot_model")) current.erase("robot_model");  // older results
+    if (previous != current) {
       throw InputError(experiment_file.string(), "",
                        "cannot resume: the experiment differs from the one that made this "
                        "folder; use --force to start over or another --out");

@@ -78,6 +78,9 @@ struct ExperimentConfig {
   std::filesystem::path robot_file;
   /// The loaded robot.
   std::shared_ptr<const RobotModel> robot;
+  /// Whether the robot came from the document's embedded "robot_model" (as OUT/experiment.json
+  /// records it) rather than from robot_file.
+  bool robot_embedded = false;
   /// The physics backend.
   PluginChoice physics{"physics.ode", nlohmann::json::object()};
   /// The development strategy.
@@ -93,8 +96,8 @@ struct ExperimentConfig {
   /// Output folder as written, relative to the current directory; default "results/<name>".
   std::filesystem::path output;
 
-  /// The fully resolved experiment (every default filled, absolute robot path, plugin params);
-  /// parse_experiment() reads it back to an equal config.
+  /// The fully resolved experiment (every default filled, absolute robot path, the robot itself
+  /// as "robot_model", plugin params); parse_experiment() reads it back to an equal config.
   nlohmann::json to_json() const;
 };
 

@@ -41,8 +41,15 @@ std::vector<std::filesystem::path> experiment_results_in(const std::filesystem::
 std::vector<std::filesystem::path> run_folders(const std::filesystem::path& experiment);
 
 /// Loads OUT/experiment.json as an experiment (with the plugin versions it records checked
-/// against the loaded plugins; a mismatch is reported as an InputError).
+/// against the loaded plugins; a mismatch is reported as an InputError). The robot is the copy
+/// embedded in it when there is one (see robot_notice()).
 ExperimentConfig load_results_experiment(const std::filesystem::path& experiment,
                                          const PluginRegistry& plugins);
+
+/// What to tell the user about the robot a re-evaluation of `config` uses: that the copy
+/// embedded in config.source_file is used while the robot file on disk differs from it or is
+/// gone, or (no copy embedded, as in results made before morphodev recorded one) that the robot
+/// file is used as it is now. Empty when the embedded copy equals the file on disk.
+std::string robot_notice(const ExperimentConfig& config);
 
 }  // namespace morphodev
