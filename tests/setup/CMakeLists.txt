@@ -16,3 +16,10 @@ if(CMAKE_GENERATOR MATCHES "Ninja")
   set_tests_properties(setup:covered setup:detects_missing_package PROPERTIES
                        LABELS setup TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The repository stands alone: no file cites notes kept outside it (docs/study.md has the facts).
+add_test(NAME repository:stands_alone
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stands_alone_test.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(repository:stands_alone PROPERTIES
+                     LABELS setup ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
