@@ -14,7 +14,8 @@ OUTSIDE = re.compile("|".join([r"REFERENCE" + r"\.md", r"DESIGN" + r"\.md", r"\.
 
 def is_build(folder, build):
     """The build folder, or any other CMake build folder inside the source tree."""
-    return os.path.realpath(folder) == build or os.path.exists(os.path.join(folder, "CMakeCache.txt"))
+    return (os.path.realpath(folder) == build
+            or os.path.exists(os.path.join(folder, "CMakeCache.txt")))
 
 
 def main():
