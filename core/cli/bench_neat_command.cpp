@@ -32,6 +32,9 @@ struct BenchNeatOptions {
   int max_generations = 0;  // 0: the task's default
   int threads = 0;          // 0: all cores
   bool json = false;
+  std::string profile = "tuned";
+  std::string ablate;       // empty: none
+  std::string neat_json;    // parameters set over the profile
 };
 
 /// Paper figures (Stanley & Miikkulainen 2002; docs/study.md#neat-benchmarks).
@@ -94,12 +97,33 @@ int run_task(const BenchNeatOptions& o) {
                                                     : (is_xor       ? 100
                                                        : velocities ? 200
                                                                     : 150);
-  const neat::NeatParameters p = is_xor       ? nb::xor_parameters()
-                                 : velocities ? nb::pole_parameters()
-                                              : nb::pole_nv_parameters();
-  const Paper paper = is_xor       ? Paper{4755, "0", "2.35"}
-                      : velocities ? Paper{3600, "0", "-"}
-                                   : Paper{33184, "-", "-"};
+  neat::NeatParameters p = o.profile == "tuned" ? (is_xor       ? nb::xor_parameters()
+                                                   : velocities ? nb::pole_parameters()
+                                                                : nb::pole_nv_parameters())
+                                                : nb::neat_2002_parameters(o.task == "pole-nv");
+  if (!o.ablate.empty()) p = nb::ablate(p, o.ablate);
+  if (!o.neat_json.empty()) {
+    nlohmann::json set;
+    try {
+      set = nlohmann::json::parse(o.neat_json);
+    } catch (const nlohmann::json::parse_error&) {
+      throw InputError("--neat", "", "expected a JSON object of NEAT parameters");
+    }
+    nlohmann::json merged = p.to_json();
+    if (set.is_object()) merged.update(set);
+    p = neat::NeatParameters::from_json(set.is_object() ? merged : set, "--neat", "");
+  }
+  Paper paper = is_xor       ? Paper{4755, "0", "2.35"}
+                : velocities ? Paper{3600, "0", "-"}
+                             : Paper{33184, "-", "-"};
+  if (velocities && !o.ablate.empty()) {  // the paper's ablations, all on this task
+    paper = o.ablate == "mating"       ? Paper{5557, "-", "-"}
+            : o.ablate == "speciation" ? Paper{25600, "25 %", "-"}
+            : o.ablate == "growth"     ? Paper{30239, "80 %", "-"}
+                                       : Paper{23033, "-", "-"};
+  } else if (!o.ablate.empty()) {
+    paper = Paper{0, "-", "-"};
+  }
   std::vector<nb::RunResult> results(static_cast<std::size_t>(runs));
   tbb::parallel_for(0, runs, [&](int r) {
     const std::uint64_t seed = nb::run_seed(o.seed, r);
@@ -132,19 +156,25 @@ int run_task(const BenchNeatOptions& o) {
                           {"hidden_mean", s.hidden},
                           {"links_mean", s.links},
                           {"paper_evaluations_mean", paper.evaluations},
+                          {"profile", o.profile},
+                          {"ablate", o.ablate},
                           {"parameters", p.to_json()},
                           {"per_run", per_run}};
     std::cout << out.dump(2) << '\n';
     return 0;
   }
-  std::printf("NEAT benchmark %s: %d runs, seed %llu, population %d, at most %d generations\n",
-              o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), p.population_size,
-              max_generations);
+  std::printf(
+      "NEAT benchmark %s: %d runs, seed %llu, profile %s%s%s, population %d, at most %d "
+      "generations\n",
+      o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), o.profile.c_str(),
+      o.ablate.empty() ? "" : ", without ", o.ablate.c_str(), p.population_size,
+      max_generations);
   row("", "morphodev", "Stanley 2002");
   row("solved runs", std::to_string(s.solved) + "/" + std::to_string(runs),
       is_xor ? "100/100" : "-");
   row("failures", std::to_string(runs - s.solved), paper.failures);
-  row("evaluations to solve, mean", fixed(s.mean, 0), fixed(paper.evaluations, 0));
+  row("evaluations to solve, mean", fixed(s.mean, 0),
+      paper.evaluations > 0 ? fixed(paper.evaluations, 0) : "-");
   row("evaluations to solve, SD", fixed(s.sd, 0), "-");
   row("evaluations to solve, median", fixed(s.median, 0), "-");
   row("evaluations to solve, worst", fixed(s.worst, 0), "-");
@@ -203,6 +233,17 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
   cmd->add_option("--threads", options->threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", options->json, "print the figures as one JSON object");
+  cmd->add_option("--profile", options->profile,
+                  "tuned (default: the per-task sets of docs/neat-benchmarks.md) or neat2002 "
+                  "(the 2002 paper's settings, one profile for every task)")
+      ->check(CLI::IsMember({"neat2002", "tuned"}));
+  cmd->add_option("--ablate", options->ablate,
+                  "leave out one component, as the paper's ablations: mating, speciation, growth "
+                  "(fixed topology) or initial-topology (random initial topologies)")
+      ->check(CLI::IsMember({"mating", "speciation", "growth", "initial-topology"}));
+  cmd->add_option("--neat", options->neat_json,
+                  "JSON object of NEAT parameters set over the profile, e.g. "
+                  "'{\"mutation_scheme\": \"roulette\"}'");
   cmd->callback([options, &action] {
     action = [options]() {
       std::unique_ptr<tbb::global_control> limit;

@@ -148,6 +148,36 @@ bool Genome::mutate_remove_simple_neuron(InnovationDatabase& innovations, Rng& r
   return true;
 }
 
+void Genome::add_hidden_layer(int count, const NeatParameters& p, InnovationDatabase& innovations,
+                              Rng& rng) {
+  std::vector<int> inputs, outputs;
+  for (const NeuronGene& n : neurons_) {
+    if (n.type == NeuronType::input || n.type == NeuronType::bias) inputs.push_back(n.id);
+    if (n.type == NeuronType::output) outputs.push_back(n.id);
+  }
+  for (int k = 0; k < count; ++k) {
+    // Ids as if the first input -> first output link were split k times: the same in every genome.
+    const int id = innovations.split_neuron(inputs.front(), outputs.front(),
+                                            [this](int n) { return find_neuron(n) != nullptr; });
+    NeuronGene n;
+    n.id = id;
+    n.type = NeuronType::hidden;
+    n.activation = p.hidden_activation;
+    n.slope = p.activation_slope;
+    add_neuron(n);
+    auto link = [&](int from, int to) {
+      LinkGene l;
+      l.from = from;
+      l.to = to;
+      l.innovation = innovations.link_innovation(from, to);
+      l.weight = rng.uniform(-p.init_weight_range, p.init_weight_range);
+      add_link(l);
+    };
+    for (int from : inputs) link(from, id);
+    for (int to : outputs) link(id, to);
+  }
+}
+
 bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
   if (links_.empty()) return false;
   const bool severe = rng.chance(p.mutate_weights_severe_prob);
@@ -206,6 +236,27 @@ bool Genome::mutate_biases(const NeatParameters& p, Rng& rng) {
 }
 
 void Genome::mutate(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng) {
+  if (p.mutation_scheme == MutationScheme::neat) {
+    // Stanley's NEAT code: a structural mutation excludes the others.
+    if (rng.chance(p.mutate_add_neuron_prob)) {
+      mutate_add_neuron(p, innovations, rng);
+      return;
+    }
+    if (rng.chance(p.mutate_add_link_prob)) {
+      mutate_add_link(p, innovations, rng);
+      return;
+    }
+  } else if (p.mutation_scheme == MutationScheme::independent) {
+    if (rng.chance(p.mutate_add_neuron_prob)) mutate_add_neuron(p, innovations, rng);
+    if (rng.chance(p.mutate_add_link_prob)) mutate_add_link(p, innovations, rng);
+  }
+  if (p.mutation_scheme != MutationScheme::roulette) {
+    if (rng.chance(p.mutate_rem_link_prob)) mutate_remove_link(rng);
+    if (rng.chance(p.mutate_rem_simple_neuron_prob)) mutate_remove_simple_neuron(innovations, rng);
+    if (rng.chance(p.mutate_weights_prob)) mutate_weights(p, rng);
+    if (rng.chance(p.mutate_neuron_biases_prob)) mutate_biases(p, rng);
+    return;
+  }
   const std::array<double, 6> weights = {p.mutate_add_neuron_prob, p.mutate_add_link_prob,
                                          p.mutate_rem_link_prob,   p.mutate_rem_simple_neuron_prob,
                                          p.mutate_weights_prob,    p.mutate_neuron_biases_prob};

@@ -32,6 +32,16 @@ constexpr Choice<ParentSelection> kParentSelections[] = {
     {ParentSelection::tournament, "tournament"},
     {ParentSelection::roulette, "roulette"},
 };
+constexpr Choice<MutationScheme> kMutationSchemes[] = {
+    {MutationScheme::roulette, "roulette"},
+    {MutationScheme::neat, "neat"},
+    {MutationScheme::independent, "independent"},
+};
+constexpr Choice<InitialTopology> kInitialTopologies[] = {
+    {InitialTopology::minimal, "minimal"},
+    {InitialTopology::hidden_layer, "hidden_layer"},
+    {InitialTopology::random, "random"},
+};
 constexpr Choice<NonpositiveFitness> kNonpositiveFitness[] = {
     {NonpositiveFitness::floor, "floor"},
     {NonpositiveFitness::shift, "shift"},
@@ -47,6 +57,8 @@ constexpr Choice<SevereWeightMutation> kSevereWeightMutations[] = {
 const auto& choices(Activation) { return kActivations; }
 const auto& choices(ParentSelection) { return kParentSelections; }
 const auto& choices(NonpositiveFitness) { return kNonpositiveFitness; }
+const auto& choices(MutationScheme) { return kMutationSchemes; }
+const auto& choices(InitialTopology) { return kInitialTopologies; }
 const auto& choices(StagnantSpecies) { return kStagnantSpecies; }
 const auto& choices(SevereWeightMutation) { return kSevereWeightMutations; }
 
@@ -96,7 +108,11 @@ void for_each_field(P& p, V&& v) {
   v("nonpositive_fitness", p.nonpositive_fitness);
   v("tournament_size", p.tournament_size, 1, 1000000);
   v("elite_fraction", p.elite_fraction, 0.0, 1.0);
+  v("champion_min_species_size", p.champion_min_species_size, 0, 1000000);
   v("disabled_gene_inherit_prob", p.disabled_gene_inherit_prob, 0.0, 1.0);
+  v("mutation_scheme", p.mutation_scheme);
+  v("initial_topology", p.initial_topology);
+  v("initial_hidden_neurons", p.initial_hidden_neurons, 0, 1000);
   v("mutate_add_link_prob", p.mutate_add_link_prob, 0.0, kInf);
   v("mutate_add_link_from_bias_prob", p.mutate_add_link_from_bias_prob, 0.0, 1.0);
   v("mutate_rem_link_prob", p.mutate_rem_link_prob, 0.0, kInf);
@@ -230,6 +246,18 @@ void check_cross_fields(const NeatParameters& p, const std::string& file, const 
           p.mutate_rem_simple_neuron_prob + p.mutate_weights_prob + p.mutate_neuron_biases_prob <=
       0.0) {
     fail("mutate_weights_prob", "expected at least one mutation probability > 0");
+  }
+  if (p.mutation_scheme != MutationScheme::roulette) {
+    const std::pair<const char*, double> probabilities[] = {
+        {"mutate_add_link_prob", p.mutate_add_link_prob},
+        {"mutate_rem_link_prob", p.mutate_rem_link_prob},
+        {"mutate_add_neuron_prob", p.mutate_add_neuron_prob},
+        {"mutate_rem_simple_neuron_prob", p.mutate_rem_simple_neuron_prob},
+        {"mutate_weights_prob", p.mutate_weights_prob},
+        {"mutate_neuron_biases_prob", p.mutate_neuron_biases_prob}};
+    for (const auto& [name, value] : probabilities) {
+      if (value > 1.0) fail(name, "expected a probability <= 1 with this mutation_scheme");
+    }
   }
 }
 

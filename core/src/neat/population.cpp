@@ -40,7 +40,16 @@ Population::Population(const NeatParameters& parameters, int num_inputs, int num
   const auto size = static_cast<std::size_t>(parameters.population_size);
   genomes_.reserve(size);
   for (std::size_t i = 0; i < size; ++i) {
-    genomes_.push_back(Genome::minimal(num_inputs, num_outputs, parameters_, innovations_, rng_));
+    Genome g = Genome::minimal(num_inputs, num_outputs, parameters_, innovations_, rng_);
+    const int hidden = parameters.initial_hidden_neurons;
+    if (parameters.initial_topology == InitialTopology::hidden_layer) {
+      g.add_hidden_layer(hidden, parameters_, innovations_, rng_);
+    } else if (parameters.initial_topology == InitialTopology::random && hidden > 0) {
+      const int n = static_cast<int>(rng_.below(static_cast<std::size_t>(hidden) + 1));
+      for (int k = 0; k < n; ++k) g.mutate_add_neuron(parameters_, innovations_, rng_);
+      for (int k = 0; k < n; ++k) g.mutate_add_link(parameters_, innovations_, rng_);
+    }
+    genomes_.push_back(std::move(g));
   }
   fitness_.assign(size, kNaN);
   speciate();
@@ -307,7 +316,9 @@ GenerationStats Population::epoch() {
     const std::size_t size = sp.members.size();
     const std::size_t pool = parent_pool(size);
     const std::size_t elites =
-        std::min({count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
+        size < static_cast<std::size_t>(p.champion_min_species_size)
+            ? 0
+            : std::min({count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
     for (std::size_t k = 0; k < count; ++k) {
       next.push_back(k < elites ? genomes_[sp.members[k]] : reproduce_one(s, pool));
     }

@@ -44,6 +44,16 @@ NeatParameters pole_parameters();
 /// threshold 4, add-link 0.3, recurrent links allowed.
 NeatParameters pole_nv_parameters();
 
+/// NEAT 2002 as the paper states its settings (docs/neat-benchmarks.md lists them and what comes
+/// from its code instead): population 150, or 1,000 with c3 = 3, threshold 4 and add-link 0.3
+/// for the larger population (double pole without velocities). One profile for every task.
+NeatParameters neat_2002_parameters(bool large_population);
+/// The paper's ablations: "mating" (no crossover), "speciation" (one species), "growth" (a
+/// fixed topology: 10 hidden neurons fully connected, no structural mutation),
+/// "initial-topology" (random initial topologies, up to 10 hidden neurons).
+/// @throws std::invalid_argument on another name.
+NeatParameters ablate(NeatParameters parameters, const std::string& component);
+
 /// XOR fitness of a genome: (4 - sum |output - target|)^2 over the four patterns, network
 /// flushed and settled for each; `solved` is set when every output is on the right side of 0.5.
 double xor_fitness(const Genome& genome, bool& solved);

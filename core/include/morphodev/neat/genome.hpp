@@ -120,8 +120,14 @@ class Genome {
   bool mutate_weights(const NeatParameters& p, Rng& rng);
   /// Perturbs each hidden/output bias with bias_mutation_rate, at least one; clamps to the range.
   bool mutate_biases(const NeatParameters& p, Rng& rng);
-  /// MultiNEAT's mutation: one operator chosen by roulette over the mutate_*_prob values,
-  /// drawn again (up to 20 times) while the chosen operator could not change the genome.
+  /// Adds `count` hidden neurons, each linked from every input and to every output (weights
+  /// uniform in +-init_weight_range); the same ids and innovations in every genome.
+  void add_hidden_layer(int count, const NeatParameters& p, InnovationDatabase& innovations,
+                        Rng& rng);
+  /// Mutates by mutation_scheme. roulette (MultiNEAT): one operator chosen by roulette over the
+  /// mutate_*_prob values, drawn again (up to 20 times) while it could not change the genome.
+  /// neat: add-neuron, else add-link, else the others, each with its probability. independent:
+  /// every operator with its probability.
   void mutate(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng);
 
   /// Crossover of two parents. Matching link genes (same innovation) come from either parent at

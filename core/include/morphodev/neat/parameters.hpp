@@ -39,6 +39,30 @@ enum class ParentSelection {
   roulette,
 };
 
+/// How a mutated offspring chooses its mutations.
+enum class MutationScheme {
+  /// MultiNEAT: one operator, by roulette over the mutate_*_prob weights, drawn again while it
+  /// fails.
+  roulette,
+  /// NEAT 2002's code: add-neuron with its probability, else add-link with its, else each other
+  /// operator (weights, biases, removals) with its own; the child may stay unchanged.
+  neat,
+  /// Every operator independently with its own probability (add-link and weights may both act).
+  independent,
+};
+
+/// The genomes of the first generation.
+enum class InitialTopology {
+  /// Every input linked to every output, no hidden neurons.
+  minimal,
+  /// Also initial_hidden_neurons hidden neurons, each linked from every input and to every
+  /// output (a fixed topology when the structural mutations are off).
+  hidden_layer,
+  /// Minimal plus, per genome, a random number in [0, initial_hidden_neurons] of add-neuron and
+  /// as many add-link mutations.
+  random,
+};
+
 /// How fitness values <= 0 enter the offspring allocation.
 enum class NonpositiveFitness {
   /// MultiNEAT: a fitness <= 0 counts as 1e-4.
@@ -148,10 +172,19 @@ struct NeatParameters {
   int tournament_size = 4;
   /// Fraction of each species copied unchanged (rounded up; at least the champion).
   double elite_fraction = 0.02;
+  /// Species with fewer members copy nobody unchanged (NEAT 2002: champions of species of more
+  /// than five).
+  int champion_min_species_size = 1;
   /// Probability that a link gene disabled in either parent is disabled in the child.
   double disabled_gene_inherit_prob = 0.75;
 
   // ---- structural mutation ----
+  /// How a mutated offspring chooses its mutations.
+  MutationScheme mutation_scheme = MutationScheme::roulette;
+  /// The genomes of the first generation.
+  InitialTopology initial_topology = InitialTopology::minimal;
+  /// Hidden neurons of the initial topology (hidden_layer: exactly; random: at most).
+  int initial_hidden_neurons = 0;
   /// Relative probability of the add-link mutation.
   double mutate_add_link_prob = 0.5;
   /// Probability that an added link starts at the bias input.

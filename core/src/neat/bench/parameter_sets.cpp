@@ -2,6 +2,8 @@
 #include "morphodev/neat/rng.hpp"
 #include "morphodev/neat/seeds.hpp"
 
+#include <stdexcept>
+
 namespace morphodev::neat::bench {
 namespace {
 
@@ -84,6 +86,89 @@ NeatParameters pole_nv_parameters() {
   p.mutate_add_link_prob = 0.3;  // the paper's value for large populations
   p.recurrent_prob = 0.5;
   p.recurrent_loop_prob = 0.3;
+  return p;
+}
+
+NeatParameters neat_2002_parameters(bool large_population) {
+  // The paper's settings (section 4): population 150; c1 = c2 = 1, c3 = 0.4, threshold 3 (the
+  // larger population: c3 = 3, threshold 4, add-link 0.3); stagnant species (15 generations)
+  // do not reproduce; champions of species of more than five copied; weights mutated in 80 %
+  // of genomes, each perturbed (90 %) or replaced (10 %); disabled genes stay disabled with
+  // 75 %; 25 % of offspring by mutation only; interspecies mating 0.001; add-node 0.03,
+  // add-link 0.05; sigmoid slope 4.9. Not in the paper, from its released code: survival 20 %
+  // (parents uniform among the best floor(0.2 n) + 1), mutation power 2.5, weights capped at
+  // +-8, multipoint crossover 60 %, 80 % of mated offspring mutated, recurrent links 20 % of
+  // new links (half of them self-loops). The code lets a structural mutation exclude the
+  // others (mutation_scheme "neat"); the profile follows the text (each independently).
+  NeatParameters p;
+  p.population_size = large_population ? 1000 : 150;
+  p.dynamic_compatibility = false;
+  p.compat_threshold = large_population ? 4.0 : 3.0;
+  p.excess_coeff = 1.0;
+  p.disjoint_coeff = 1.0;
+  p.weight_diff_coeff = large_population ? 3.0 : 0.4;
+  p.bias_diff_coeff = 0.0;
+  p.normalize_genome_size = false;
+  p.species_dropoff_age = 15;
+  p.stagnant_species = StagnantSpecies::drop;
+  p.young_age_fitness_boost = 1.0;
+  p.old_age_penalty = 1.0;
+  p.kill_worst_species = false;
+  p.kill_worst_species_each = 0;
+  p.survival_rate = 0.2;
+  p.parent_selection = ParentSelection::uniform;
+  p.nonpositive_fitness = NonpositiveFitness::shift;
+  p.crossover_rate = 0.75;
+  p.interspecies_crossover_rate = 0.001;
+  p.multipoint_crossover_rate = 0.6;
+  p.overall_mutation_rate = 0.8;
+  p.elite_fraction = 0.0;
+  p.champion_min_species_size = 6;
+  p.disabled_gene_inherit_prob = 0.75;
+  p.mutation_scheme = MutationScheme::independent;  // the paper's text: operators independent
+  p.mutate_add_neuron_prob = 0.03;
+  p.mutate_add_link_prob = large_population ? 0.3 : 0.05;
+  p.split_bias_links = true;
+  p.erase_split_link = false;
+  p.mutate_rem_link_prob = 0.0;
+  p.mutate_rem_simple_neuron_prob = 0.0;
+  p.mutate_weights_prob = 0.8;
+  p.mutate_weights_severe_prob = 0.0;
+  p.weight_mutation_rate = 1.0;
+  p.weight_replacement_rate = 0.1;
+  p.weight_replace_newest_fraction = 0.0;
+  p.weight_mutation_max_power = 2.5;
+  p.weight_replacement_max_power = 2.5;
+  p.max_weight = 8.0;
+  p.mutate_neuron_biases_prob = 0.0;
+  p.recurrent_prob = 0.2;
+  p.recurrent_loop_prob = 0.5;
+  p.hidden_activation = Activation::unsigned_sigmoid;
+  p.output_activation = Activation::unsigned_sigmoid;
+  p.activation_slope = 4.9;
+  p.neuron_bias_in_activation = true;
+  p.min_compat_threshold = 0.2;
+  return p;
+}
+
+NeatParameters ablate(NeatParameters p, const std::string& component) {
+  if (component == "mating") {
+    p.crossover_rate = 0.0;
+    p.interspecies_crossover_rate = 0.0;
+  } else if (component == "speciation") {
+    p.dynamic_compatibility = false;
+    p.compat_threshold = 1e300;  // one species
+  } else if (component == "growth") {
+    p.initial_topology = InitialTopology::hidden_layer;
+    p.initial_hidden_neurons = 10;
+    p.mutate_add_neuron_prob = 0.0;
+    p.mutate_add_link_prob = 0.0;
+  } else if (component == "initial-topology") {
+    p.initial_topology = InitialTopology::random;
+    p.initial_hidden_neurons = 10;
+  } else {
+    throw std::invalid_argument("unknown component \"" + component + "\"");
+  }
   return p;
 }
 

@@ -1,0 +1,157 @@
+// NEAT 2002's own mechanisms (mutation scheme, species elitism, initial topologies) and the
+// benchmark profile and ablations built on them.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "morphodev/errors.hpp"
+#include "morphodev/neat/benchmarks.hpp"
+#include "morphodev/neat/genome.hpp"
+#include "morphodev/neat/innovation_database.hpp"
+#include "morphodev/neat/population.hpp"
+#include "morphodev/neat/rng.hpp"
+
+using namespace morphodev::neat;
+
+namespace {
+
+/// Whether every original link's weight changed, and how many links were added.
+struct Outcome {
+  bool weights_changed = false;
+  int links_added = 0;
+};
+
+Outcome mutate_once(MutationScheme scheme, std::uint64_t seed) {
+  NeatParameters p;
+  p.mutation_scheme = scheme;
+  p.mutate_add_neuron_prob = 0.0;
+  p.mutate_add_link_prob = 1.0;
+  p.mutate_rem_link_prob = 0.0;
+  p.mutate_neuron_biases_prob = 0.0;
+  p.mutate_weights_prob = 1.0;
+  p.mutate_weights_severe_prob = 0.0;
+  p.weight_mutation_rate = 1.0;
+  p.weight_replacement_rate = 0.0;
+  p.weight_replace_newest_fraction = 0.0;
+  p.recurrent_prob = 0.0;
+  p.link_tries = 10000;
+  InnovationDatabase db(5);
+  Rng rng(seed);
+  Genome g = Genome::minimal(3, 2, p, db, rng);
+  g.add_hidden_layer(1, p, db, rng);  // free feed-forward pairs left: output -> output
+  const Genome before = g;
+  g.mutate(p, db, rng);
+  Outcome o;
+  o.links_added = static_cast<int>(g.links().size() - before.links().size());
+  o.weights_changed = true;
+  for (const LinkGene& l : before.links()) {
+    for (const LinkGene& m : g.links()) {
+      if (m.innovation == l.innovation && m.weight == l.weight) o.weights_changed = false;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("neat 2002: mutation_scheme independent adds a link and changes weights in one child") {
+  int both = 0, link_only = 0, weights_only = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Outcome independent = mutate_once(MutationScheme::independent, seed);
+    both += independent.links_added == 1 && independent.weights_changed;
+    const Outcome neat = mutate_once(MutationScheme::neat, seed);
+    REQUIRE_FALSE(neat.weights_changed);  // a structural mutation excludes the others
+    link_only += neat.links_added == 1;
+    const Outcome roulette = mutate_once(MutationScheme::roulette, seed);
+    REQUIRE((roulette.links_added == 0) == roulette.weights_changed);  // one operator
+    weights_only += roulette.weights_changed;
+  }
+  REQUIRE(both == 20);
+  REQUIRE(link_only == 20);
+  REQUIRE(weights_only > 0);
+  REQUIRE(weights_only < 20);
+}
+
+TEST_CASE("neat 2002: probabilities above 1 are refused outside the roulette scheme") {
+  nlohmann::json j = {{"mutation_scheme", "neat"}, {"mutate_weights_prob", 2.0}};
+  REQUIRE_THROWS_AS(NeatParameters::from_json(j, "f", "/neat"), morphodev::InputError);
+  j["mutation_scheme"] = "roulette";
+  REQUIRE_NOTHROW(NeatParameters::from_json(j, "f", "/neat"));
+}
+
+TEST_CASE("neat 2002: only species of champion_min_species_size keep their champion") {
+  for (int min_size : {1, 6}) {
+    NeatParameters p;
+    p.population_size = 5;
+    p.dynamic_compatibility = false;
+    p.compat_threshold = 1e9;  // one species of 5
+    p.crossover_rate = 0.0;
+    p.mutate_add_link_prob = p.mutate_add_neuron_prob = p.mutate_rem_link_prob = 0.0;
+    p.mutate_neuron_biases_prob = 0.0;
+    p.mutate_weights_severe_prob = 0.0;
+    p.weight_mutation_rate = 1.0;  // every mutated child differs from its parent
+    p.champion_min_species_size = min_size;
+    Population pop(p, 3, 1, 3);
+    for (std::size_t i = 0; i < 5; ++i) pop.set_fitness(i, 1.0 + static_cast<double>(i));
+    const Genome champion = pop.genomes()[4];
+    pop.epoch();
+    const bool kept =
+        std::find(pop.genomes().begin(), pop.genomes().end(), champion) != pop.genomes().end();
+    REQUIRE(kept == (min_size == 1));
+  }
+}
+
+TEST_CASE("neat 2002: initial topologies hidden_layer and random") {
+  NeatParameters p;
+  p.population_size = 30;
+  p.initial_topology = InitialTopology::hidden_layer;
+  p.initial_hidden_neurons = 4;
+  const Population layer(p, 3, 2, 1);
+  for (const Genome& g : layer.genomes()) {
+    REQUIRE(g.num_hidden() == 4);
+    REQUIRE(g.num_links() == 3 * 2 + 4 * (3 + 2));
+    REQUIRE_NOTHROW(g.check());
+    REQUIRE(g.links().back().innovation == layer.genomes()[0].links().back().innovation);
+  }
+  p.initial_topology = InitialTopology::random;
+  const Population random(p, 3, 2, 1);
+  std::set<int> sizes;
+  for (const Genome& g : random.genomes()) {
+    REQUIRE(g.num_hidden() <= 4);
+    REQUIRE_NOTHROW(g.check());
+    sizes.insert(g.num_hidden());
+  }
+  REQUIRE(sizes.size() >= 3);
+}
+
+TEST_CASE("neat 2002: the profile and the ablations") {
+  const NeatParameters small = bench::neat_2002_parameters(false);
+  const NeatParameters large = bench::neat_2002_parameters(true);
+  REQUIRE(small.population_size == 150);
+  REQUIRE(large.population_size == 1000);
+  REQUIRE(small.weight_diff_coeff == 0.4);
+  REQUIRE(large.weight_diff_coeff == 3.0);
+  REQUIRE(large.compat_threshold == 4.0);
+  REQUIRE(small.mutate_add_link_prob == 0.05);
+  REQUIRE(large.mutate_add_link_prob == 0.3);
+  REQUIRE_NOTHROW(small.validate());
+  REQUIRE(bench::ablate(small, "mating").crossover_rate == 0.0);
+  REQUIRE(bench::ablate(small, "speciation").compat_threshold > 1e100);
+  const NeatParameters fixed = bench::ablate(small, "growth");
+  REQUIRE(fixed.mutate_add_neuron_prob == 0.0);
+  REQUIRE(fixed.mutate_add_link_prob == 0.0);
+  REQUIRE(fixed.initial_topology == InitialTopology::hidden_layer);
+  REQUIRE(bench::ablate(small, "initial-topology").initial_topology == InitialTopology::random);
+  REQUIRE_THROWS_AS(bench::ablate(small, "elitism"), std::invalid_argument);
+  // Without speciation a run has one species throughout.
+  Population pop(bench::ablate(small, "speciation"), 7, 1, 2);
+  for (int g = 0; g < 3; ++g) {
+    for (std::size_t i = 0; i < pop.genomes().size(); ++i) pop.set_fitness(i, 1.0 + i % 7);
+    pop.epoch();
+    REQUIRE(pop.species_count() == 1);
+  }
+}
