@@ -12,12 +12,40 @@
 namespace morphodev::simbody::testing {
 
 /// The 13-body quadruped with every leg extended by `extension` (0 to 0.075 m).
+/// A box body at a position.
+inline BodyInstance fixture_body(const std::string& name, Vec3 size, double mass, Vec3 position) {
+  BodyInstance b;
+  b.name = name;
+  b.size = size;
+  b.mass = mass;
+  b.pose.position = position;
+  return b;
+}
+
+/// A joint between two bodies.
+inline JointInstance fixture_joint(const std::string& name, JointType type, int parent, int child,
+                                   Vec3 anchor, Vec3 axis, double lower, double upper, bool locked,
+                                   ServoInstance servo) {
+  JointInstance j;
+  j.name = name;
+  j.type = type;
+  j.parent = parent;
+  j.child = child;
+  j.anchor = anchor;
+  j.axis = axis;
+  j.lower = lower;
+  j.upper = upper;
+  j.locked = locked;
+  j.servo = servo;
+  return j;
+}
+
 inline RobotInstance quadruped(double extension) {
   const double pi = std::acos(-1.0);
   const double z0 = 0.105 + extension;
   RobotInstance robot;
   robot.name = "quadruped_8dof";
-  robot.bodies.push_back(BodyInstance{"torso", {0.30, 0.15, 0.01}, 2.0, {{0, 0, z0}}, {}, true});
+  robot.bodies.push_back(fixture_body("torso", {0.30, 0.15, 0.01}, 2.0, {0, 0, z0}));
   const ServoInstance servo{50.0, 2.0, 15.0};
   const int limbs[] = {0, 1, 3, 4};
   for (int limb : limbs) {
@@ -26,16 +54,11 @@ inline RobotInstance quadruped(double extension) {
     const std::string id = std::to_string(limb);
     const int arm = static_cast<int>(robot.bodies.size());
     robot.bodies.push_back(
-        BodyInstance{"arm" + id, {0.025, 0.05, 0.005}, 0.25, {{x, s * 0.100, z0}}, {}, true});
-    robot.bodies.push_back(BodyInstance{
-        "leg" + id, {0.025, 0.005, 0.05}, 0.25, {{x, s * 0.125, z0 - 0.025}}, {}, true});
-    robot.bodies.push_back(BodyInstance{"foot" + id,
-                                        {0.025, 0.005, 0.05},
-                                        0.25,
-                                        {{x, s * 0.125, z0 - 0.075 - extension}},
-                                        {},
-                                        true});
-    JointInstance arm_joint{"arm_joint" + id,
+        fixture_body("arm" + id, {0.025, 0.05, 0.005}, 0.25, {x, s * 0.100, z0}));
+    robot.bodies.push_back(fixture_body(
+        "leg" + id, {0.025, 0.005, 0.05}, 0.25, {x, s * 0.125, z0 - 0.025}));
+    robot.bodies.push_back(fixture_body("foot" + id, {0.025, 0.005, 0.05}, 0.25, {x, s * 0.125, z0 - 0.075 - extension}));
+    JointInstance arm_joint = fixture_joint("arm_joint" + id,
                             JointType::kRevolute,
                             0,
                             arm,
@@ -44,8 +67,8 @@ inline RobotInstance quadruped(double extension) {
                             -pi / 2,
                             pi / 2,
                             false,
-                            servo};
-    JointInstance leg_joint{"leg_joint" + id,
+                            servo);
+    JointInstance leg_joint = fixture_joint("leg_joint" + id,
                             JointType::kRevolute,
                             arm,
                             arm + 1,
@@ -54,11 +77,11 @@ inline RobotInstance quadruped(double extension) {
                             -pi / 2,
                             pi / 2,
                             false,
-                            servo};
-    JointInstance foot_joint{"extension" + id, JointType::kPrismatic,     arm + 1,
+                            servo);
+    JointInstance foot_joint = fixture_joint("extension" + id, JointType::kPrismatic,     arm + 1,
                              arm + 2,          {x, s * 0.125, z0 - 0.05}, {0, 0, -1},
                              -extension,       0.075 - extension,         true,
-                             ServoInstance{}};
+                             ServoInstance{});
     robot.joints.push_back(arm_joint);
     robot.controlled.push_back(
         TargetRange{static_cast<int>(robot.joints.size()) - 1, -pi / 2, pi / 2});
