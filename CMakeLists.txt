@@ -30,6 +30,7 @@ endif()
 
 set(MORPHODEV_WARNINGS -Wall -Wextra -Wpedantic)
 
+include(cmake/sanitize.cmake)
 include(cmake/morphodev_add_plugin.cmake)
 if(MORPHODEV_BUILD_TESTS)
   enable_testing()

@@ -5,11 +5,12 @@
 #include <vector>
 
 #include "morphodev/neat/network.hpp"
+#include "evaluation_guard.hpp"
 
 namespace morphodev {
 
 Evaluator::Evaluator(const ExperimentConfig& config, const PluginRegistry& plugins)
-    : config_(config), plugins_(&plugins) {
+    : config_(config), plugins_(&plugins), failures_(std::make_shared<detail::FailureLog>()) {
   physics_ = plugins.create<PhysicsBackend>(config.physics.plugin, config.physics.params);
   development_ =
       plugins.create<DevelopmentStrategy>(config.development.plugin, config.development.params);
@@ -100,7 +101,11 @@ EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
   }
   const double value = fitness->value();
   result.fitness = result.sane && std::isfinite(value) ? value : config_.evaluation.fitness_floor;
-  if (!std::isfinite(value)) result.sane = false;
+  if (!std::isfinite(value)) {
+    result.sane = false;
+    result.failure = "fitness plugin \"" + config_.fitness.plugin + "\" returned " +
+                     std::to_string(value);
+  }
   return result;
 }
 

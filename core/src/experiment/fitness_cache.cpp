@@ -178,7 +178,9 @@ std::vector<EvaluationResult> evaluate_generation(const Evaluator& evaluator,
   std::vector<EvaluationResult> results(n);
   reused = 0;
   if (cache == nullptr) {
-    for_each_index(n, [&](std::size_t i) { results[i] = evaluator.evaluate(genomes[i], robot); });
+    for_each_index(n, [&](std::size_t i) {
+      results[i] = evaluator.evaluate_guarded(genomes[i], robot);
+    });
     return results;
   }
   cache->begin_generation();
@@ -213,7 +215,7 @@ std::vector<EvaluationResult> evaluate_generation(const Evaluator& evaluator,
   }
   for_each_index(simulate.size(), [&](std::size_t k) {
     const std::size_t i = simulate[k];
-    results[i] = evaluator.evaluate(genomes[i], robot);
+    results[i] = evaluator.evaluate_guarded(genomes[i], robot);
   });
   for (std::size_t i = 0; i < n; ++i) {
     if (cached[i]) continue;

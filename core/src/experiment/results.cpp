@@ -1,6 +1,8 @@
 #include "morphodev/experiment/results.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 
 #include "morphodev/io/json_file.hpp"
 
@@ -9,16 +11,31 @@ namespace morphodev {
 namespace fs = std::filesystem;
 
 Champion read_champion(const fs::path& file) {
-  const nlohmann::json document = read_json_file(file);
+  return champion_from_json(read_json_file(file), file);
+}
+
+Champion champion_from_json(const nlohmann::json& document, const fs::path& file) {
   Champion champion;
   champion.file = file;
+  const std::string name = file.string();
   if (document.is_object() && document.contains("genome")) {
-    champion.genome = neat::Genome::from_json(document.at("genome"));
-    champion.fitness = document.value("fitness", 0.0);
-    champion.generation = document.value("generation", 0);
-    champion.run = document.value("run", 0);
+    champion.genome = neat::Genome::from_json(document.at("genome"), name, "/genome");
+    if (document.contains("fitness")) {
+      if (!document["fitness"].is_number()) throw InputError(name, "/fitness", "expected a number");
+      champion.fitness = document["fitness"].get<double>();
+    }
+    for (auto [key, value] : {std::pair{"generation", &champion.generation},
+                              std::pair{"run", &champion.run}}) {
+      if (!document.contains(key)) continue;
+      const nlohmann::json& field = document[key];
+      if (!field.is_number_integer() || field.get<long long>() < -1 ||
+          field.get<long long>() > std::numeric_limits<int>::max()) {
+        throw InputError(name, std::string("/") + key, "expected an integer of at least -1");
+      }
+      *value = field.get<int>();
+    }
   } else {
-    champion.genome = neat::Genome::from_json(document);
+    champion.genome = neat::Genome::from_json(document, name);
   }
   return champion;
 }

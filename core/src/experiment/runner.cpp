@@ -15,6 +15,8 @@
 
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/fitness_cache.hpp"
+#include "morphodev/experiment/output_lock.hpp"
+#include "morphodev/experiment/stop_request.hpp"
 #include "morphodev/io/atomic_file.hpp"
 #include "morphodev/io/number_text.hpp"
 #include "morphodev/io/json_file.hpp"
@@ -22,6 +24,7 @@
 #include "morphodev/neat/seeds.hpp"
 #include "morphodev/version.hpp"
 #include "progress.hpp"
+#include "run_files.hpp"
 
 namespace morphodev {
 
@@ -29,14 +32,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kCheckpointFile = "checkpoint.json";
-constexpr const char* kCheckpointFormat = "morphodev-checkpoint-1";
-
-std::string run_folder_name(int run) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "run-%02d", run);
-  return name;
-}
+using detail::champion_json;
+using detail::generations_header;
+using detail::kCheckpointFile;
+using detail::kCheckpointFormat;
+using detail::run_folder_name;
 
 /// The resolved experiment as written to OUT/experiment.json.
 nlohmann::json resolved_experiment(const ExperimentConfig& config, const PluginRegistry& plugins) {
@@ -47,15 +47,6 @@ nlohmann::json resolved_experiment(const ExperimentConfig& config, const PluginR
   }
   resolved["morphodev_version"] = kVersion;
   return resolved;
-}
-
-std::string generations_header(const RobotModel& robot) {
-  std::string header =
-      "generation,best,mean,median,q25,q75,species,evaluations,best_neurons,best_links";
-  for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
-    header += "," + spec.name;
-  }
-  return header + ",failed_evaluations,reused_evaluations,wall_s";
 }
 
 std::string generation_row(const neat::GenerationStats& stats, const RobotModel& robot,
@@ -101,14 +92,6 @@ void write_summary_csv(const fs::path& file, const std::vector<RunSummary>& runs
             std::to_string(r.generation_of_best_ever) + "\n";
   }
   write_file_atomically(file, text);
-}
-
-nlohmann::json champion_json(const neat::Population& population, int run, std::uint64_t seed) {
-  return nlohmann::json{{"fitness", population.best_ever_fitness()},
-                        {"generation", population.best_ever_generation()},
-                        {"run", run},
-                        {"seed", seed},
-                        {"genome", population.best_ever().to_json()}};
 }
 
 /// State of one run kept in its checkpoint, beside the population.
@@ -170,6 +153,7 @@ class RunRunner {
     int generations_done = 0;
     while (population->generation() < config_.generations) {
       if (stop_after_ && generations_done >= *stop_after_) return std::nullopt;
+      if (stop_requested()) return std::nullopt;
       ++generations_done;
       const auto generation_start = std::chrono::steady_clock::now();
       const int generation = population->generation();
@@ -214,7 +198,7 @@ class RunRunner {
                                 {"generation_of_best_ever", population->best_ever_generation()},
                                 {"population", population->checkpoint()}};
       if (cache) checkpoint["fitness_cache"] = cache->to_json();
-      write_file_atomically(checkpoint_file, checkpoint.dump());
+      detail::write_checkpoint(folder, checkpoint.dump());
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
       const double rate = elapsed > 0.0 ? evaluations_done / elapsed : 0.0;
@@ -239,11 +223,38 @@ class RunRunner {
   std::optional<std::uint64_t> cache_;  // the evaluation context when reusing results
 };
 
-void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options) {
+/// Refuses to resume when a run folder is damaged (or repairs it with --recover); touches
+/// nothing when it refuses.
+void check_run_folders(const fs::path& out, const ExperimentConfig& config, bool recover) {
+  std::vector<Problem> problems;
+  for (int run = 1; run <= config.runs; ++run) {
+    const fs::path folder = out / run_folder_name(run);
+    if (!fs::is_directory(folder)) continue;
+    const detail::RunIdentity identity{run, run_seed(config.seed, run), config.generations};
+    if (recover) {
+      for (const std::string& action : detail::recover_run_folder(folder, identity, *config.robot)) {
+        std::fprintf(stderr, "morphodev: recover: %s\n", action.c_str());
+      }
+    }
+    const std::vector<Problem> found = detail::check_run_folder(folder, identity);
+    problems.insert(problems.end(), found.begin(), found.end());
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options,
+                    const ExperimentConfig& config) {
   const fs::path experiment_file = out / "experiment.json";
-  const bool exists = fs::exists(out) && !fs::is_empty(out);
+  bool exists = false;  // the lock file alone does not count
+  if (fs::is_directory(out)) {
+    for (const fs::directory_entry& entry : fs::directory_iterator(out)) {
+      if (entry.path().filename() != OutputLock::kFileName) exists = true;
+    }
+  }
   if (exists && options.force) {
-    fs::remove_all(out);
+    for (const fs::directory_entry& entry : fs::directory_iterator(out)) {
+      if (entry.path().filename() != OutputLock::kFileName) fs::remove_all(entry.path());
+    }
   } else if (exists && options.resume) {
     if (!fs::exists(experiment_file)) {
       throw InputError(out.string(), "", "cannot resume: no experiment.json in this folder");
@@ -252,10 +263,19 @@ void prepare_output(const fs::path& out, const nlohmann::json& resolved, const R
     nlohmann::json current = resolved;
     if (!previous.contains("robot_model")) current.erase("robot_model");  // older results
     if (previous != current) {
-      throw InputError(experiment_file.string(), "",
+      // Name the first difference: a hand edit, or a changed experiment file.
+      const nlohmann::json first = nlohmann::json::diff(previous, current).at(0);
+      const std::string pointer = first.at("path").get<std::string>();
+      const nlohmann::json::json_pointer at(pointer);
+      const std::string here = previous.contains(at) ? previous.at(at).dump() : "nothing";
+      const std::string given = current.contains(at) ? current.at(at).dump() : "nothing";
+      throw InputError(experiment_file.string(), pointer,
                        "cannot resume: the experiment differs from the one that made this "
-                       "folder; use --force to start over or another --out");
+                       "folder (" + here + " here, " + given +
+                           " in the experiment given); use --force to start over or another "
+                           "--out");
     }
+    check_run_folders(out, config, options.recover);
   } else if (exists) {
     throw InputError(out.string(), "",
                      "output folder exists and is not empty; use --resume to continue it or "
@@ -335,7 +355,15 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
   const nlohmann::json resolved = resolved_experiment(config, plugins);
   const int rank = options.coordinator ? options.coordinator->rank() : 0;
   const int ranks = options.coordinator ? options.coordinator->size() : 1;
-  synchronised(options.coordinator, rank == 0, [&] { prepare_output(out, resolved, options); });
+  std::optional<OutputLock> lock;  // rank 0 holds it for the run's life
+  synchronised(options.coordinator, rank == 0, [&] {
+    lock.emplace(out);
+    if (!lock->stale_holder().empty()) {
+      std::fprintf(stderr, "morphodev: %s: taking over a stale lock (%s, no longer running)\n",
+                   (out / OutputLock::kFileName).string().c_str(), lock->stale_holder().c_str());
+    }
+    prepare_output(out, resolved, options, config);
+  });
 
   const int threads = options.threads > 0
                           ? options.threads
@@ -343,6 +371,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                             static_cast<size_t>(threads));
   Evaluator evaluator(config, plugins);
+  evaluator.set_time_limit(options.evaluation_limit);
   Progress progress(options.progress && rank == 0);
   std::optional<std::uint64_t> cache_context;
   if (options.reuse_fitness) {
@@ -367,6 +396,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
     // run's own evaluations are spread too, which keeps every core busy near the end.
     std::mutex finished;
     auto run_one = [&](int run) {
+      if (stop_requested()) return;
       const std::optional<RunSummary> result = runner.run(run, config.runs);
       if (!result) return;
       const std::lock_guard<std::mutex> lock(finished);
@@ -398,11 +428,19 @@ std::vector<ExperimentSummary> run_suite(const SuiteConfig& suite, const PluginR
                                          const RunOptions& options) {
   const fs::path out = options.out.empty() ? suite.output : options.out;
   std::vector<ExperimentSummary> summaries;
+  std::vector<Problem> refused;  // a damaged experiment does not keep the others from resuming
   for (const ExperimentConfig& experiment : suite.experiments) {
     RunOptions experiment_options = options;
     experiment_options.out = out / experiment.name;
-    summaries.push_back(run_experiment(experiment, plugins, experiment_options));
+    if (stop_requested()) break;
+    try {
+      summaries.push_back(run_experiment(experiment, plugins, experiment_options));
+    } catch (const InputError& e) {
+      if (!options.resume) throw;
+      refused.insert(refused.end(), e.problems().begin(), e.problems().end());
+    }
   }
+  if (!refused.empty()) throw InputError(refused);
   return summaries;
 }
 

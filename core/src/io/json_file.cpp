@@ -54,6 +54,12 @@ class DuplicateKeyFinder {
     switch (event) {
       case Event::object_start:
       case Event::array_start:
+        if (frames_.size() >= kMaxJsonDepth) {
+          // Deeper documents would exhaust the stack of recursive readers (schema checks).
+          throw InputError(file_, pointer(),
+                           "nested more than " + std::to_string(kMaxJsonDepth) +
+                               " arrays and objects deep; no morphodev file needs that");
+        }
         frames_.push_back(Frame{event == Event::object_start, {}, "", 0});
         break;
       case Event::key: {
@@ -108,6 +114,11 @@ class DuplicateKeyFinder {
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxJsonFileBytes) {
+    throw InputError(file, "", "the text has " + std::to_string(text.size()) +
+                                   " bytes; morphodev reads JSON of at most " +
+                                   std::to_string(kMaxJsonFileBytes >> 20) + " MiB");
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(file, "", "not valid JSON at line 1, column 1: the file is empty");
   }
@@ -131,6 +142,12 @@ nlohmann::json read_json_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {
     throw InputError(name, "", "cannot read the file (it is a directory)");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxJsonFileBytes) {
+    throw InputError(name, "", "the file has " + std::to_string(size) +
+                                   " bytes; morphodev reads JSON files of at most " +
+                                   std::to_string(kMaxJsonFileBytes >> 20) + " MiB");
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) {

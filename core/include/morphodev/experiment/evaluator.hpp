@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "morphodev/development.hpp"
 #include "morphodev/experiment/config.hpp"
@@ -17,6 +18,11 @@
 
 namespace morphodev {
 
+namespace detail {
+class Watchdog;
+class FailureLog;
+}  // namespace detail
+
 /// The outcome of one evaluation.
 struct EvaluationResult {
   /// The fitness plugin's value, or EvaluationConfig's floor when the physics blew up.
@@ -25,6 +31,8 @@ struct EvaluationResult {
   bool sane = true;
   /// Physics steps taken.
   std::int64_t physics_steps = 0;
+  /// Why the evaluation failed (a plugin threw, or its fitness was not finite); empty otherwise.
+  std::string failure;
 };
 
 /// Receives the state after every control step, for trajectories and pictures.
@@ -58,6 +66,15 @@ class Evaluator {
   EvaluationResult evaluate(const neat::Genome& genome, const RobotInstance& robot,
                             EvaluationObserver* observer = nullptr) const;
 
+  /// As evaluate(), for the runner: an exception from a plugin or a non-finite fitness becomes
+  /// a failed evaluation (fitness floor, sane false, `failure` set) whose message is shown once
+  /// on stderr; with a time limit, an evaluation that does not return ends the process.
+  EvaluationResult evaluate_guarded(const neat::Genome& genome, const RobotInstance& robot) const;
+
+  /// Wall-clock seconds one evaluate_guarded() may take before the process ends with exit code
+  /// 3 (a hung plugin cannot be stopped inside its thread); 0: no limit.
+  void set_time_limit(double seconds);
+
   /// Same, with another physics backend (for backend comparisons).
   EvaluationResult evaluate_with(const PhysicsBackend& physics, const neat::Genome& genome,
                                  const RobotInstance& robot,
@@ -76,6 +93,8 @@ class Evaluator {
   std::shared_ptr<DevelopmentStrategy> development_;
   int physics_steps_per_control_ = 0;
   int control_steps_ = 0;
+  std::shared_ptr<detail::Watchdog> watchdog_;
+  std::shared_ptr<detail::FailureLog> failures_;
 };
 
 }  // namespace morphodev

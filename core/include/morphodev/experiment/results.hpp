@@ -31,6 +31,10 @@ struct Champion {
 /// @throws InputError naming the file and pointer.
 Champion read_champion(const std::filesystem::path& file);
 
+/// The same, from a parsed document that came from `file`.
+/// @throws InputError naming the file and pointer.
+Champion champion_from_json(const nlohmann::json& document, const std::filesystem::path& file);
+
 /// Whether the folder holds one experiment's results (experiment.json and summary.csv or runs).
 bool is_experiment_results(const std::filesystem::path& folder);
 

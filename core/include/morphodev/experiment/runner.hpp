@@ -39,6 +39,9 @@ struct RunOptions {
   std::optional<int> only_run;
   /// Continues from the checkpoints in an existing output folder.
   bool resume = false;
+  /// With resume: repairs damaged run folders first (the previous checkpoint replaces a damaged
+  /// one; generations.csv and champion.json are rewritten from the checkpoint).
+  bool recover = false;
   /// Deletes an existing output folder first.
   bool force = false;
   /// Progress on stderr: a live line on a terminal, plain lines otherwise; false for silence.
@@ -52,6 +55,9 @@ struct RunOptions {
   /// Runs several runs at once, one per free thread, each generation's evaluations spread too
   /// (no core waits at a generation's end); false: one run after another. Same results.
   bool concurrent_runs = true;
+  /// Wall-clock seconds one evaluation may take before the process ends as hung (exit code 3);
+  /// 0: no limit.
+  double evaluation_limit = 0.0;
   /// Cooperating processes, or nullptr for a single process.
   RunCoordinator* coordinator = nullptr;
 };

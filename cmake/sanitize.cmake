@@ -1,0 +1,24 @@
+# Sanitizer and fuzzing builds (docs/reliability.md). Use a separate build folder for each.
+#   -DMORPHODEV_SANITIZE=address,undefined   AddressSanitizer + UndefinedBehaviorSanitizer
+#   -DMORPHODEV_SANITIZE=thread              ThreadSanitizer
+#   -DMORPHODEV_FUZZ=ON                      libFuzzer targets (clang), with ASan + UBSan
+set(MORPHODEV_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread")
+option(MORPHODEV_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+if(MORPHODEV_SANITIZE)
+  add_compile_options(-fsanitize=${MORPHODEV_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${MORPHODEV_SANITIZE})
+  if(MORPHODEV_SANITIZE MATCHES "undefined")
+    # Undefined behaviour fails the test instead of printing a line and going on.
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
+if(MORPHODEV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MORPHODEV_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,282 @@
+#include "run_files.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "morphodev/experiment/results.hpp"
+#include "morphodev/io/atomic_file.hpp"
+#include "morphodev/io/json_schema.hpp"
+#include "morphodev/io/json_file.hpp"
+
+namespace morphodev::detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kGenerationsFile = "generations.csv";
+constexpr const char* kChampionFile = "champion.json";
+
+bool is_int(const nlohmann::json& j) { return j.is_number_integer() || j.is_number_unsigned(); }
+
+/// The lines of a text file (without their newlines); false when it cannot be read.
+bool read_lines(const fs::path& file, std::vector<std::string>* lines, bool* ends_with_newline) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  *ends_with_newline = text.empty() || text.back() == '\n';
+  std::istringstream lines_in(text);
+  std::string line;
+  while (std::getline(lines_in, line)) lines->push_back(line);
+  return true;
+}
+
+bool starts_with_generation(const std::string& row, std::size_t generation) {
+  const std::string prefix = std::to_string(generation) + ",";
+  return row.compare(0, prefix.size(), prefix) == 0;
+}
+
+/// The checkpoint's rows when it passed check_checkpoint.
+std::vector<std::string> rows_of(const nlohmann::json& checkpoint) {
+  return checkpoint.at("rows").get<std::vector<std::string>>();
+}
+
+}  // namespace
+
+std::string run_folder_name(int run) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "run-%02d", run);
+  return name;
+}
+
+std::string generations_header(const RobotModel& robot) {
+  std::string header =
+      "generation,best,mean,median,q25,q75,species,evaluations,best_neurons,best_links";
+  for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
+    header += "," + spec.name;
+  }
+  return header + ",failed_evaluations,reused_evaluations,wall_s";
+}
+
+nlohmann::json champion_json(const neat::Population& population, int run, std::uint64_t seed) {
+  return nlohmann::json{{"fitness", population.best_ever_fitness()},
+                        {"generation", population.best_ever_generation()},
+                        {"run", run},
+                        {"seed", seed},
+                        {"genome", population.best_ever().to_json()}};
+}
+
+void write_checkpoint(const fs::path& folder, const std::string& text) {
+  const fs::path current = folder / kCheckpointFile;
+  const fs::path previous = folder / kPreviousCheckpointFile;
+  if (fs::exists(current)) {
+    // A hard link keeps the old checkpoint under the second name without copying it; the
+    // rename makes the switch atomic. Where links are not supported, copy.
+    fs::path temp = previous;
+    temp += ".tmp." + std::to_string(::getpid());
+    fs::remove(temp);
+    std::error_code ec;
+    fs::create_hard_link(current, temp, ec);
+    if (ec) fs::copy_file(current, temp, fs::copy_options::overwrite_existing);
+    fs::rename(temp, previous);
+  }
+  write_file_atomically(current, text);
+}
+
+std::vector<Problem> check_checkpoint(const fs::path& file, const RunIdentity& identity) {
+  const std::string name = file.string();
+  nlohmann::json checkpoint;
+  try {
+    checkpoint = read_json_file(file);
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  std::vector<Problem> problems;
+  auto problem = [&](const std::string& pointer, const std::string& message) {
+    problems.push_back({name, pointer, message});
+  };
+  if (!checkpoint.is_object()) {
+    problem("", "expected a checkpoint object");
+    return problems;
+  }
+  if (checkpoint.value("format", nlohmann::json()) != kCheckpointFormat) {
+    problem("/format", std::string("expected \"") + kCheckpointFormat + "\"");
+    return problems;
+  }
+  if (!checkpoint.contains("run") || checkpoint["run"] != identity.run) {
+    problem("/run", "expected run " + std::to_string(identity.run) + " (the folder's)");
+  }
+  if (!checkpoint.contains("seed") || checkpoint["seed"] != identity.seed) {
+    problem("/seed", "expected seed " + std::to_string(identity.seed) +
+                         " (this experiment's run " + std::to_string(identity.run) + ")");
+  }
+  const nlohmann::json& generation = checkpoint.value("generation", nlohmann::json());
+  if (!is_int(generation) || generation.get<long long>() < 0 ||
+      generation.get<long long>() > identity.generations) {
+    problem("/generation",
+            "expected a generation between 0 and " + std::to_string(identity.generations));
+    return problems;
+  }
+  const std::size_t done = generation.get<std::size_t>();
+  const nlohmann::json& rows = checkpoint.value("rows", nlohmann::json());
+  if (!rows.is_array() || rows.size() != done) {
+    problem("/rows", "expected " + std::to_string(done) + " rows (one per generation done)");
+  } else {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!rows[i].is_string() || !starts_with_generation(rows[i].get<std::string>(), i)) {
+        problem(append_pointer("/rows", i), "expected the text of generation " +
+                                                std::to_string(i) + "'s row");
+      }
+    }
+  }
+  for (const char* key : {"wall_seconds", "final_best", "best_ever"}) {
+    if (!checkpoint.contains(key) || !checkpoint[key].is_number()) {
+      problem(std::string("/") + key, "expected a number");
+    }
+  }
+  if (!checkpoint.contains("generation_of_best_ever") ||
+      !is_int(checkpoint["generation_of_best_ever"])) {
+    problem("/generation_of_best_ever", "expected an integer");
+  }
+  if (!checkpoint.contains("population")) {
+    problem("/population", "expected the population");
+  } else {
+    try {
+      neat::Population::restore(checkpoint["population"], name);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) problem("/population" + p.pointer, p.message);
+    } catch (const std::exception& e) {
+      problem("/population", e.what());
+    }
+  }
+  return problems;
+}
+
+std::vector<Problem> check_run_folder(const fs::path& folder, const RunIdentity& identity) {
+  const fs::path checkpoint_file = folder / kCheckpointFile;
+  const fs::path csv_file = folder / kGenerationsFile;
+  const fs::path champion_file = folder / kChampionFile;
+  std::vector<std::string> lines;
+  bool newline = true;
+  const bool has_csv = read_lines(csv_file, &lines, &newline);
+  const std::size_t csv_rows = lines.empty() ? 0 : lines.size() - 1;
+  if (!fs::exists(checkpoint_file)) {
+    // A kill before the first checkpoint leaves at most one row; the run starts over.
+    if (csv_rows > 1) {
+      return {{csv_file.string(), "",
+               std::to_string(csv_rows) + " generation rows but no " +
+                   std::string(kCheckpointFile) + " beside it (recover with --recover)"}};
+    }
+    return {};
+  }
+  std::vector<Problem> problems = check_checkpoint(checkpoint_file, identity);
+  if (!problems.empty()) {
+    problems.back().message += " (recover from " + std::string(kPreviousCheckpointFile) +
+                               " with --recover)";
+    return problems;
+  }
+  const nlohmann::json checkpoint = read_json_file(checkpoint_file);
+  const std::vector<std::string> rows = rows_of(checkpoint);
+  const std::string csv = csv_file.string();
+  if (!has_csv) {
+    if (!rows.empty()) problems.push_back({csv, "", "missing; its checkpoint has " +
+                                                        std::to_string(rows.size()) +
+                                                        " generations (rewrite it with --recover)"});
+  } else if (!newline) {
+    problems.push_back({csv, "", "the last line is cut short (rewrite it with --recover)"});
+  } else if (lines.empty() || lines[0].rfind("generation,", 0) != 0) {
+    problems.push_back({csv, "", "line 1: expected the header (rewrite it with --recover)"});
+  } else if (csv_rows < rows.size() || csv_rows > rows.size() + 1 ||
+             (csv_rows == rows.size() + 1 && !starts_with_generation(lines.back(), rows.size()))) {
+    // One row more is the generation written just before a kill; the run writes it again.
+    problems.push_back({csv, "", std::to_string(csv_rows) + " generation rows, but " +
+                                     checkpoint_file.filename().string() + " has " +
+                                     std::to_string(rows.size()) +
+                                     " (rewrite it with --recover)"});
+  } else {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (lines[i + 1] != rows[i]) {
+        problems.push_back({csv, "", "line " + std::to_string(i + 2) +
+                                         " differs from the checkpoint's row (rewrite it with "
+                                         "--recover)"});
+        break;
+      }
+    }
+  }
+  if (!rows.empty()) {
+    const std::string champion = champion_file.string();
+    if (!fs::exists(champion_file)) {
+      problems.push_back({champion, "", "missing; the checkpoint has a champion (rewrite it with "
+                                        "--recover)"});
+    } else {
+      try {
+        const Champion found = read_champion(champion_file);
+        const bool checkpoint_best =
+            found.generation == checkpoint["generation_of_best_ever"].get<int>() &&
+            found.fitness == checkpoint["best_ever"].get<double>();
+        // A champion of the generation written just before a kill is also whole.
+        const bool in_flight = found.generation == static_cast<int>(rows.size());
+        if (!checkpoint_best && !in_flight) {
+          problems.push_back({champion, "/fitness",
+                              "not the checkpoint's best (fitness " +
+                                  nlohmann::json(checkpoint["best_ever"]).dump() +
+                                  " of generation " +
+                                  checkpoint["generation_of_best_ever"].dump() +
+                                  "); rewrite it with --recover"});
+        }
+      } catch (const InputError& e) {
+        for (Problem p : e.problems()) {
+          p.message += " (rewrite it with --recover)";
+          problems.push_back(p);
+        }
+      }
+    }
+  }
+  return problems;
+}
+
+std::vector<std::string> recover_run_folder(const fs::path& folder, const RunIdentity& identity,
+                                            const RobotModel& robot) {
+  std::vector<std::string> actions;
+  if (check_run_folder(folder, identity).empty()) return actions;
+  const fs::path checkpoint_file = folder / kCheckpointFile;
+  const fs::path previous_file = folder / kPreviousCheckpointFile;
+  auto keep_damaged = [&](const fs::path& file) {
+    if (!fs::exists(file)) return;
+    fs::path damaged = file;
+    damaged += ".damaged";
+    fs::rename(file, damaged);
+    actions.push_back("kept " + file.string() + " as " + damaged.filename().string());
+  };
+  if (fs::exists(checkpoint_file) && !check_checkpoint(checkpoint_file, identity).empty()) {
+    keep_damaged(checkpoint_file);
+    if (fs::exists(previous_file) && check_checkpoint(previous_file, identity).empty()) {
+      fs::copy_file(previous_file, checkpoint_file);
+      actions.push_back("took " + previous_file.string() + " (one generation earlier)");
+    }
+  }
+  if (!fs::exists(checkpoint_file)) {
+    for (const char* name : {kGenerationsFile, kChampionFile}) keep_damaged(folder / name);
+    actions.push_back(folder.string() + ": no whole checkpoint; the run starts over");
+    return actions;
+  }
+  const nlohmann::json checkpoint = read_json_file(checkpoint_file);
+  std::string text = generations_header(robot) + "\n";
+  for (const std::string& row : rows_of(checkpoint)) text += row + "\n";
+  write_file_atomically(folder / kGenerationsFile, text);
+  actions.push_back("rewrote " + (folder / kGenerationsFile).string() + " from the checkpoint");
+  if (checkpoint["generation"].get<int>() > 0) {
+    const neat::Population population = neat::Population::restore(checkpoint["population"]);
+    write_file_atomically(folder / kChampionFile,
+                          champion_json(population, identity.run, identity.seed).dump(2) + "\n");
+    actions.push_back("rewrote " + (folder / kChampionFile).string() + " from the checkpoint");
+  }
+  return actions;
+}
+
+}  // namespace morphodev::detail
