@@ -11,12 +11,15 @@ source "$(dirname "$0")/lib.sh"
 rm -rf "$work" && mkdir -p "$work"
 run=("$morphodev" run "$experiment" --threads 1 --quiet)
 got=0
+# --no-reuse: every evaluation is simulated (a result reused from the fitness cache is not).
 MORPHODEV_FIXTURE_MISBEHAVE=$mode MORPHODEV_FIXTURE_AFTER=24 "${run[@]}" --out "$work/bad" \
-  --evaluation-limit 1 >/dev/null 2>"$work/stderr.txt" || got=$?
+  --evaluation-limit 1 --no-reuse >/dev/null 2>"$work/stderr.txt" || got=$?
 cat "$work/stderr.txt"
 csv=$work/bad/run-01/generations.csv
-failed_column() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "failed_evaluations") c = i; next }
-                           { print $c }' "$csv" | tr '\n' ' '; }
+failed_column() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "failed_evaluations") c = i; next }
+           { print $c }' "$csv" | tr '\n' ' '
+}
 case $mode in
   throw | nan)
     [[ $got -eq 0 ]] || fail "$mode: expected the run to complete, exit $got"
@@ -34,8 +37,8 @@ case $mode in
     grep -qF "$text" "$work/stderr.txt" || fail "$mode: no message"
     [[ $(rows "$work/bad") -eq 1 && $(checkpoint_rows "$work/bad/run-01/checkpoint.json") -eq 1 ]] ||
       fail "$mode: the first generation's checkpoint is not intact"
-    "${run[@]}" --out "$work/bad" --resume >/dev/null
-    "${run[@]}" --out "$work/clean" >/dev/null
+    "${run[@]}" --out "$work/bad" --resume --no-reuse >/dev/null
+    "${run[@]}" --out "$work/clean" --no-reuse >/dev/null
     "$compare_results" "$work/clean" "$work/bad"
     echo "$mode: process ended (exit $got), checkpoint intact, resumed identically"
     ;;

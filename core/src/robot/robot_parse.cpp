@@ -277,24 +277,31 @@ int check_tree(const std::vector<BodyInstance>& bodies, const std::vector<RobotJ
   }
   if (roots.size() > 1) {
     std::string names;
-    for (const int b : roots) names += (names.empty() ? "\"" : ", \"") + bodies[b].name + "\"";
+    for (std::size_t k = 0; k < roots.size() && k < 10; ++k) {
+      names += (names.empty() ? "\"" : ", \"") + bodies[roots[k]].name + "\"";
+    }
+    if (roots.size() > 10) names += ", ...";
     report(append_pointer("/bodies", static_cast<std::size_t>(roots[1])),
            "expected exactly one root body (a body that is no joint's child), found " +
                std::to_string(roots.size()) + ": " + names);
     return -1;
   }
-  // Breadth-first from the root: parents before children.
+  // Breadth-first from the root: parents before children, each body's joints in file order
+  // (an adjacency list keeps it linear in the robot's size).
+  std::vector<std::vector<int>> child_joints(bodies.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const JointInstance& joint = joints[j].joint;
+    if (joint.parent < 0 || joint.child < 0 || parent_joint[joint.child] != int(j)) continue;
+    child_joints[joint.parent].push_back(static_cast<int>(j));
+  }
   std::vector<bool> reached(bodies.size(), false);
   std::vector<int> frontier{roots[0]};
   reached[roots[0]] = true;
   while (!frontier.empty()) {
     std::vector<int> next;
     for (const int body : frontier) {
-      for (std::size_t j = 0; j < joints.size(); ++j) {
+      for (const int j : child_joints[body]) {
         const JointInstance& joint = joints[j].joint;
-        if (joint.parent != body || joint.child < 0 || parent_joint[joint.child] != int(j)) {
-          continue;
-        }
         if (reached[joint.child]) continue;
         reached[joint.child] = true;
         order->push_back(static_cast<int>(j));
