@@ -230,7 +230,8 @@ void check_run_folders(const fs::path& out, const ExperimentConfig& config, bool
   for (int run = 1; run <= config.runs; ++run) {
     const fs::path folder = out / run_folder_name(run);
     if (!fs::is_directory(folder)) continue;
-    const detail::RunIdentity identity{run, run_seed(config.seed, run), config.generations};
+    const detail::RunIdentity identity{run, run_seed(config.seed, config.name, run),
+                                        config.generations};
     if (recover) {
       for (const std::string& action : detail::recover_run_folder(folder, identity, *config.robot)) {
         std::fprintf(stderr, "morphodev: recover: %s\n", action.c_str());
