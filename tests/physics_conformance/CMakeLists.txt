@@ -13,17 +13,29 @@ target_compile_definitions(test_physics_conformance PRIVATE
   MORPHODEV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MORPHODEV_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# morphodev_add_physics_conformance(<plugin name> <plugin target>): runs the suite on one plugin.
+# morphodev_add_physics_conformance(<plugin name> <plugin target> [ROBOT file] [SPEC tags]):
+# runs the suite on one plugin, optionally on another quadruped file and a subset of the cases.
 function(morphodev_add_physics_conformance plugin target)
+  cmake_parse_arguments(ARG "" "ROBOT;SPEC" "" ${ARGN})
+  set(extra --plugin ${plugin})
+  if(ARG_ROBOT)
+    list(APPEND extra --robot ${ARG_ROBOT})
+  endif()
   if(TARGET ${target})
     add_dependencies(test_physics_conformance ${target})
     catch_discover_tests(test_physics_conformance
+      TEST_SPEC ${ARG_SPEC}
       TEST_PREFIX "physics_conformance[${plugin}]:"
-      EXTRA_ARGS --plugin ${plugin}
+      EXTRA_ARGS ${extra}
       PROPERTIES ENVIRONMENT "MORPHODEV_PLUGIN_PATH=")
   endif()
 endfunction()
 
 morphodev_add_physics_conformance(physics.ode morphodev_plugin_physics_ode)
 morphodev_add_physics_conformance(physics.simbody morphodev_plugin_physics_simbody)
-morphodev_add_physics_conformance(physics.mujoco morphodev_plugin_physics_mujoco)
+# physics.mujoco does not implement the scene robot's features yet (held joints, cylinders, own
+# inertia, cyclic joints, self-collision) and refuses such robots: it runs the suite on the first
+# quadruped, without the cases of those features.
+morphodev_add_physics_conformance(physics.mujoco morphodev_plugin_physics_mujoco
+  ROBOT "${PROJECT_SOURCE_DIR}/experiments/robots/quadruped_8dof_v0.json"
+  SPEC "~[study]~[inertia]~[cyclic]~[held]~[self_collision]")

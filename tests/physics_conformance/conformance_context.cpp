@@ -25,9 +25,16 @@ const PluginRegistry& registry() {
   return r;
 }
 
-const char* const kRobotFile = MORPHODEV_SOURCE_DIR "/experiments/robots/quadruped_8dof.json";
+std::string& robot_storage() {
+  static std::string file = MORPHODEV_SOURCE_DIR "/experiments/robots/quadruped_8dof.json";
+  return file;
+}
 
 }  // namespace
+
+void set_robot_file(const std::string& file) {
+  robot_storage() = file;
+}
 
 void set_plugin_name(const std::string& name) {
   name_storage() = name;
@@ -65,8 +72,8 @@ const Observation& run_steps(Simulation& simulation, int count) {
 
 RobotInstance quadruped_robot(double extension, double range_scale) {
 #ifdef MORPHODEV_CONFORMANCE_HAS_ROBOT_MODEL
-  if (std::filesystem::exists(kRobotFile)) {
-    return RobotModel::load(kRobotFile)
+  if (std::filesystem::exists(robot_storage())) {
+    return RobotModel::load(robot_storage())
         .resolve({{"leg_extension", extension}, {"motion_range_scale", range_scale}});
   }
 #endif
@@ -75,9 +82,8 @@ RobotInstance quadruped_robot(double extension, double range_scale) {
 
 std::string quadruped_source() {
 #ifdef MORPHODEV_CONFORMANCE_HAS_ROBOT_MODEL
-  if (std::filesystem::exists(kRobotFile)) return "robot file";
+  if (std::filesystem::exists(robot_storage())) return "robot file";
 #endif
-  (void)kRobotFile;
   return "fixture";
 }
 

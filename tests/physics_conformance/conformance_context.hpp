@@ -18,6 +18,9 @@ namespace morphodev::conformance {
 /// Sets the dotted name of the physics plugin under test (from the command line).
 void set_plugin_name(const std::string& name);
 
+/// Sets the quadruped robot file the suite loads (default experiments/robots/quadruped_8dof.json).
+void set_robot_file(const std::string& file);
+
 /// The dotted name of the physics plugin under test.
 const std::string& plugin_name();
 

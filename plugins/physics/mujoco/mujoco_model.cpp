@@ -63,6 +63,14 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
     const bool positive = body.mass > 0.0 && std::isfinite(body.mass) && body.size[0] > 0.0 &&
                           body.size[1] > 0.0 && body.size[2] > 0.0;
     if (!positive) refuse("body '" + body.name + "': mass and every size must be > 0");
+    // Not implemented here yet: refused rather than simulated as a different robot.
+    if (body.shape != BodyShape::kBox) refuse("body '" + body.name + "': only box shapes are supported");
+    if (body.inertia) refuse("body '" + body.name + "': a robot file's own inertia is not supported");
+  }
+  if (robot.self_collision) refuse("robot '" + robot.name + "': self_collision is not supported");
+  for (const JointInstance& joint : robot.joints) {
+    if (joint.held) refuse("joint '" + joint.name + "': held joints are not supported");
+    if (joint.cyclic) refuse("joint '" + joint.name + "': cyclic joints are not supported");
   }
   std::vector<int> held_by(n, -1);  // the joint whose child the body is
   std::vector<std::vector<size_t>> children(n);
