@@ -64,9 +64,11 @@ def files_read(build):
                 out = subprocess.run(["ldd", p], capture_output=True, text=True).stdout
                 for lib in re.findall(r"(?:=> |^\s+)(/\S+)", out, re.M):
                     files.setdefault(lib, f"ldd {os.path.relpath(p, build)}")
-    build = os.path.realpath(build)
-    return {f: how for f, how in files.items()
-            if not os.path.realpath(f).startswith(build + os.sep)}
+    # The project's own files (the build, and sources such as the out-of-tree example's) are not
+    # Debian's.
+    own = (os.path.realpath(build) + os.sep,
+           os.path.dirname(os.path.dirname(os.path.realpath(__file__))) + os.sep)
+    return {f: how for f, how in files.items() if not os.path.realpath(f).startswith(own)}
 
 
 def aliases(path):
