@@ -134,6 +134,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
     throw InputError(file, "",
                      "not valid JSON at line " + std::to_string(line) + ", column " +
                          std::to_string(column) + ": " + plain_parse_message(e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999) is refused by the parser as out_of_range.
+    throw InputError(file, "", std::string("not valid JSON: ") + plain_parse_message(e.what()));
   }
 }
 

@@ -67,9 +67,10 @@ MorphologyParameters checked_values(const RobotModel::Data& data,
   for (const MorphologyParameterSpec& spec : data.parameters) full[spec.name] = spec.default_value;
   std::vector<Problem> problems;
   for (const auto& [name, value] : values) {
+    const std::string& key = name;  // C++17 lambdas cannot capture structured bindings (clang)
     const auto spec =
         std::find_if(data.parameters.begin(), data.parameters.end(),
-                     [&](const MorphologyParameterSpec& s) { return s.name == name; });
+                     [&](const MorphologyParameterSpec& s) { return s.name == key; });
     if (spec == data.parameters.end()) {
       std::string names;
       for (const MorphologyParameterSpec& s : data.parameters) {
