@@ -109,6 +109,17 @@ std::size_t vector_header(Tokens& t, const std::string& pointer, const char* wha
   return count;
 }
 
+/// One LinkGene's fields, in the order both MultiNEAT formats write them.
+MultiNeatLink read_link(Tokens& t, std::size_t i) {
+  MultiNeatLink l;
+  l.from = t.id(link_pointer(i, "m_FromNeuronID"));
+  l.to = t.id(link_pointer(i, "m_ToNeuronID"));
+  l.innovation = t.id(link_pointer(i, "m_InnovationID"));
+  l.recurrent = t.boolean(link_pointer(i, "m_IsRecurrent"));
+  l.weight = t.number(link_pointer(i, "m_Weight"));
+  return l;
+}
+
 MultiNeatGenome parse_archive(const std::string& text, const std::string& file) {
   Tokens t(text, file);
   MultiNeatGenome g;
@@ -139,13 +150,7 @@ MultiNeatGenome parse_archive(const std::string& text, const std::string& file) 
   const std::size_t links = vector_header(t, "/m_LinkGenes", "std::vector<LinkGene>", library);
   for (std::size_t i = 0; i < links; ++i) {
     if (i == 0) class_header(t, "/m_LinkGenes/0", "LinkGene");
-    MultiNeatLink l;
-    l.from = t.id(link_pointer(i, "m_FromNeuronID"));
-    l.to = t.id(link_pointer(i, "m_ToNeuronID"));
-    l.innovation = t.id(link_pointer(i, "m_InnovationID"));
-    l.recurrent = t.boolean(link_pointer(i, "m_IsRecurrent"));
-    l.weight = t.number(link_pointer(i, "m_Weight"));
-    g.links.push_back(l);
+    g.links.push_back(read_link(t, i));
   }
   g.num_inputs = static_cast<int>(t.integer("/m_NumInputs", 0));
   g.num_outputs = static_cast<int>(t.integer("/m_NumOutputs", 0));
@@ -183,13 +188,7 @@ MultiNeatGenome parse_saved(const std::string& text, const std::string& file) {
       g.neurons.push_back(n);
     } else if (what == "Link") {
       const std::size_t i = g.links.size();
-      MultiNeatLink l;
-      l.from = t.id(link_pointer(i, "m_FromNeuronID"));
-      l.to = t.id(link_pointer(i, "m_ToNeuronID"));
-      l.innovation = t.id(link_pointer(i, "m_InnovationID"));
-      l.recurrent = t.boolean(link_pointer(i, "m_IsRecurrent"));
-      l.weight = t.number(link_pointer(i, "m_Weight"));
-      g.links.push_back(l);
+      g.links.push_back(read_link(t, i));
     } else {
       t.fail("/", "expected \"Neuron\", \"Link\" or \"GenomeEnd\", found \"" + what.substr(0, 40) +
                       "\"");
