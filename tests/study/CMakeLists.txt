@@ -1,0 +1,17 @@
+# tools/reproduce (Python, Debian's /usr/bin/python3): published runs re-made bit for bit.
+if(TARGET morphodev)
+  set(study_env "MORPHODEV_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MORPHODEV_EXE=$<TARGET_FILE:morphodev>"
+                "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME study:reproduce_tool COMMAND /usr/bin/python3 -m unittest -v test_reproduce
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(study:reproduce_tool PROPERTIES ENVIRONMENT "${study_env}" LABELS study
+                                                       TIMEOUT 600)
+  # The study's published results: the first generations of one run per development kind.
+  if(EXISTS ${PROJECT_SOURCE_DIR}/results/paper_2020)
+    add_test(NAME study:reproduce_published
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/reproduce
+                     ${PROJECT_SOURCE_DIR}/results/paper_2020 --generations 3
+                     --morphodev $<TARGET_FILE:morphodev>)
+    set_tests_properties(study:reproduce_published PROPERTIES LABELS study TIMEOUT 900)
+  endif()
+endif()

@@ -1,0 +1,96 @@
+"""tools/reproduce: a run re-made from its experiment.json and seed matches its published
+generations.csv; a changed number, a missing run and bad input are reported."""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+SOURCE = os.environ["MORPHODEV_SOURCE_DIR"]
+EXE = os.environ["MORPHODEV_EXE"]
+TOOL = os.path.join(SOURCE, "tools", "reproduce")
+
+
+def experiment(name, development):
+    return {"name": name, "seed": 11, "runs": 2, "generations": 3,
+            "robot": os.path.join(SOURCE, "experiments", "robots", "quadruped_8dof.json"),
+            "physics": {"plugin": "physics.ode"}, "development": development,
+            "fitness": {"plugin": "fitness.forward_distance"},
+            "evaluation": {"duration": 0.5}, "neat": {"population_size": 12}}
+
+
+class Reproduce(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="reproduce_test_")
+        cls.results = os.path.join(cls.tmp, "results")
+        for name, development in [("nodev", {"plugin": "development.none"}),
+                                  ("growth", {"plugin": "development.growth",
+                                              "params": {"generations": 2}})]:
+            path = os.path.join(cls.tmp, name + ".json")
+            with open(path, "w") as f:
+                json.dump(experiment(name, development), f)
+            subprocess.run([EXE, "run", path, "--out", os.path.join(cls.results, name),
+                            "--quiet", "--threads", "2"], check=True, stdout=subprocess.DEVNULL)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def tool(self, *args):
+        return subprocess.run([TOOL, *args, "--morphodev", EXE], stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True)
+
+    def copy(self):
+        target = tempfile.mkdtemp(dir=self.tmp)
+        shutil.copytree(self.results, os.path.join(target, "results"))
+        return os.path.join(target, "results")
+
+    def test_published_runs_reproduce(self):
+        result = self.tool(self.results, "--generations", "3")
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertIn("(development.none), 3 generations: reproduced", result.stdout)
+        self.assertIn("(development.growth), 3 generations: reproduced", result.stdout)
+
+    def test_a_changed_number_is_a_difference(self):
+        results = self.copy()
+        path = os.path.join(results, "growth", "run-01", "generations.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        rows[1]["mean"] = repr(float(rows[1]["mean"]) + 1e-12)
+        with open(path, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            writer.writeheader()
+            writer.writerows(rows)
+        result = self.tool(results, "--generations", "3")
+        self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+        self.assertIn("DIFFERS: generation 1, column mean", result.stdout)
+
+    def test_wall_time_is_not_compared(self):
+        results = self.copy()
+        path = os.path.join(results, "nodev", "run-01", "generations.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        for row in rows:
+            row["wall_s"] = "123.0"
+        with open(path, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            writer.writeheader()
+            writer.writerows(rows)
+        self.assertEqual(self.tool(os.path.join(results, "nodev")).returncode, 0)
+
+    def test_too_few_published_generations_is_bad_input(self):
+        result = self.tool(self.results, "--generations", "4")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("no run with 4 generations to check", result.stderr)
+
+    def test_a_folder_without_experiments_is_bad_input(self):
+        result = self.tool(self.tmp + "/nowhere")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("nowhere: not a folder", result.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
