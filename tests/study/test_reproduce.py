@@ -13,6 +13,17 @@ EXE = os.environ["MORPHODEV_EXE"]
 TOOL = os.path.join(SOURCE, "tools", "reproduce")
 
 
+def edit_rows(path, change):
+    """Rewrites a CSV file after change(rows) edits its rows in place."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    change(rows)
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
 def experiment(name, development):
     return {"name": name, "seed": 11, "runs": 2, "generations": 3,
             "robot": os.path.join(SOURCE, "experiments", "robots", "quadruped_8dof.json"),
@@ -56,29 +67,19 @@ class Reproduce(unittest.TestCase):
 
     def test_a_changed_number_is_a_difference(self):
         results = self.copy()
-        path = os.path.join(results, "growth", "run-01", "generations.csv")
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-        rows[1]["mean"] = repr(float(rows[1]["mean"]) + 1e-12)
-        with open(path, "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            writer.writeheader()
-            writer.writerows(rows)
+        def nudge_mean(rows):
+            rows[1]["mean"] = repr(float(rows[1]["mean"]) + 1e-12)
+        edit_rows(os.path.join(results, "growth", "run-01", "generations.csv"), nudge_mean)
         result = self.tool(results, "--generations", "3")
         self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
         self.assertIn("DIFFERS: generation 1, column mean", result.stdout)
 
     def test_wall_time_is_not_compared(self):
         results = self.copy()
-        path = os.path.join(results, "nodev", "run-01", "generations.csv")
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-        for row in rows:
-            row["wall_s"] = "123.0"
-        with open(path, "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            writer.writeheader()
-            writer.writerows(rows)
+        def set_wall_time(rows):
+            for row in rows:
+                row["wall_s"] = "123.0"
+        edit_rows(os.path.join(results, "nodev", "run-01", "generations.csv"), set_wall_time)
         self.assertEqual(self.tool(os.path.join(results, "nodev")).returncode, 0)
 
     def test_too_few_published_generations_is_bad_input(self):
