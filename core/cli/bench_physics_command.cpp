@@ -27,6 +27,7 @@
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/io/number_text.hpp"
 #include "morphodev/neat/genome.hpp"
 #include "morphodev/neat/innovation_database.hpp"
 #include "morphodev/neat/rng.hpp"
@@ -126,10 +127,13 @@ bool measure_bare(const ExperimentConfig& config, const MorphologyParameters& mo
       out_file << '\n';
     }
   }
-  params["step"] = config.evaluation.physics_step;
+  const int warmup_steps = static_cast<int>(
+      std::lround(config.evaluation.warmup / config.evaluation.physics_step));
   const std::string command = quoted(program.string()) + " " + quoted(config.robot_file.string()) +
                               " " + quoted(nlohmann::json(morphology).dump()) + " " +
                               quoted(params.dump()) + " " + quoted(targets_file.string()) + " " +
+                              format_double(config.evaluation.physics_step) + " " +
+                              std::to_string(warmup_steps) + " " +
                               std::to_string(steps_per_control) + " " +
                               std::to_string(evaluations) + " " + std::to_string(threads);
   std::string text;

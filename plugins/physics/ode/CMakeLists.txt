@@ -7,7 +7,8 @@ add_library(morphodev_physics_ode_impl STATIC
   src/ode_parameters.cpp
   src/ode_runtime.cpp
   src/body_groups.cpp
-  src/ode_simulation.cpp)
+  src/ode_simulation.cpp
+  src/ode_bare_loop.cpp)
 target_include_directories(morphodev_physics_ode_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(morphodev_physics_ode_impl PUBLIC morphodev::sdk PkgConfig::ODE)
 target_compile_options(morphodev_physics_ode_impl PRIVATE ${MORPHODEV_WARNINGS})

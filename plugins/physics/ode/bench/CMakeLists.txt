@@ -2,9 +2,9 @@
 # against. Raw ODE calls only (no plugin, no virtual calls); the core is linked just to load the
 # robot file. Lands beside the morphodev program, where the bench looks for it.
 find_package(TBB REQUIRED)
-add_executable(morphodev_bench_ode_bare bare_ode_bench.cpp ../src/body_groups.cpp)
-target_include_directories(morphodev_bench_ode_bare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
-target_link_libraries(morphodev_bench_ode_bare PRIVATE morphodev::core PkgConfig::ODE TBB::tbb)
+add_executable(morphodev_bench_ode_bare bare_ode_bench.cpp)
+target_link_libraries(morphodev_bench_ode_bare PRIVATE morphodev_physics_ode_impl morphodev::core
+                                                      TBB::tbb)
 target_compile_options(morphodev_bench_ode_bare PRIVATE ${MORPHODEV_WARNINGS})
 set_target_properties(morphodev_bench_ode_bare PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

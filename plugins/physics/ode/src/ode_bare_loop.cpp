@@ -1,0 +1,276 @@
+#include "ode_bare_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <ode/ode.h>
+
+#include "body_groups.hpp"
+#include "ode_runtime.hpp"
+
+namespace morphodev::ode {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap(double x) {
+  return x - 2.0 * kPi * std::floor((x + kPi) / (2.0 * kPi));
+}
+
+struct Contacts {
+  dWorldID world;
+  dJointGroupID group;
+  dGeomID ground;
+  dSurfaceParameters surface;
+  int max_contacts;
+  std::vector<dContact> buffer;
+  const RobotInstance* robot;
+  std::vector<int> body_of_geom;  // robot body of each geom (by its data pointer)
+};
+
+void add(Contacts& c, dGeomID a, dGeomID b) {
+  const int n = dCollide(a, b, c.max_contacts, &c.buffer[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    dContact& contact = c.buffer[static_cast<size_t>(i)];
+    contact.surface = c.surface;
+    dJointID joint = dJointCreateContact(c.world, c.group, &contact);
+    dJointAttach(joint, dGeomGetBody(contact.geom.g1), dGeomGetBody(contact.geom.g2));
+  }
+}
+
+int body_of(const Contacts& c, dGeomID g) {
+  return c.body_of_geom[reinterpret_cast<std::uintptr_t>(dGeomGetData(g))];
+}
+
+void near_ground(void* data, dGeomID a, dGeomID b) {
+  Contacts& c = *static_cast<Contacts*>(data);
+  const dGeomID robot_geom = a == c.ground ? b : a;
+  if (!c.robot->bodies[static_cast<size_t>(body_of(c, robot_geom))].collides_with_ground) return;
+  add(c, a, b);
+}
+
+void near_self(void* data, dGeomID a, dGeomID b) {
+  Contacts& c = *static_cast<Contacts*>(data);
+  if (dGeomGetBody(a) == dGeomGetBody(b)) return;
+  if (!bodies_collide(*c.robot, body_of(c, a), body_of(c, b))) return;
+  add(c, a, b);
+}
+
+struct Servo {
+  dJointID joint;
+  size_t index;  // robot joint
+  bool hinge, cyclic;
+  double gain, max_speed;
+};
+
+}  // namespace
+
+Vec3 bare_evaluation(const RobotInstance& robot, const OdeParameters& p, const ReferenceRun& run) {
+  const BodyGroups groups = group_bodies(robot, p.merge_locked_joints);
+  dWorldID world = dWorldCreate();
+  dThreadingImplementationID threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                       threading);
+  dWorldSetGravity(world, 0.0, 0.0, run.settings.gravity);
+  dWorldSetERP(world, p.erp);
+  dWorldSetCFM(world, p.cfm);
+  dWorldSetQuickStepNumIterations(world, p.solver_iterations);
+  dWorldSetQuickStepW(world, p.sor);
+  dWorldSetContactSurfaceLayer(world, p.contact_surface_layer);
+  dWorldSetAutoDisableFlag(world, 0);
+  dSpaceID space = dSimpleSpaceCreate(nullptr);
+  Contacts c;
+  c.world = world;
+  c.ground = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
+  c.group = dJointGroupCreate(0);
+  c.surface = dSurfaceParameters{};
+  c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  c.surface.mu = p.friction;
+  c.surface.soft_erp = p.contact_erp;
+  c.surface.soft_cfm = p.contact_cfm;
+  c.max_contacts = p.max_contacts;
+  c.buffer.resize(static_cast<size_t>(p.max_contacts));
+  c.robot = &robot;
+
+  // Bodies: one per group, mass of its members about the group frame at its centre of mass.
+  std::vector<dBodyID> bodies;
+  for (const BodyGroup& g : groups.groups) {
+    dMass total;
+    dMassSetZero(&total);
+    for (int b : g.bodies) {
+      const BodyInstance& body = robot.bodies[static_cast<size_t>(b)];
+      const GroupMember& m = groups.members[static_cast<size_t>(b)];
+      const InertiaTensor i = body_inertia(body);
+      dMass mb;
+      dMassSetParameters(&mb, body.mass, 0.0, 0.0, 0.0, i[0], i[1], i[2], i[3], i[4], i[5]);
+      if (!m.is_frame) {
+        dMatrix3 r;
+        const dQuaternion q{m.rotation[0], m.rotation[1], m.rotation[2], m.rotation[3]};
+        dRfromQ(r, q);
+        dMassRotate(&mb, r);
+        dMassTranslate(&mb, m.offset[0], m.offset[1], m.offset[2]);
+      }
+      dMassAdd(&total, &mb);
+    }
+    dMassTranslate(&total, -total.c[0], -total.c[1], -total.c[2]);
+    total.c[0] = total.c[1] = total.c[2] = 0.0;
+    dBodyID body = dBodyCreate(world);
+    dBodySetMass(body, &total);
+    dBodySetPosition(body, g.pose.position[0], g.pose.position[1], g.pose.position[2]);
+    const dQuaternion q{g.pose.orientation[0], g.pose.orientation[1], g.pose.orientation[2],
+                        g.pose.orientation[3]};
+    dBodySetQuaternion(body, q);
+    dBodySetLinearVel(body, g.initial_velocity[0], g.initial_velocity[1], g.initial_velocity[2]);
+    dBodySetAutoDisableFlag(body, 0);
+    bodies.push_back(body);
+  }
+  // Geoms: every body that touches the ground or (with self-collision) another body.
+  for (size_t b = 0; b < robot.bodies.size(); ++b) {
+    const BodyInstance& body = robot.bodies[b];
+    if (!body.collides_with_ground && !robot.self_collision) continue;
+    const GroupMember& m = groups.members[b];
+    dGeomID geom = body.shape == BodyShape::kCylinder
+                       ? dCreateCylinder(space, body.size[0] / 2.0, body.size[2])
+                       : dCreateBox(space, body.size[0], body.size[1], body.size[2]);
+    dGeomSetBody(geom, bodies[static_cast<size_t>(m.group)]);
+    if (!m.is_frame) {
+      dGeomSetOffsetPosition(geom, m.offset[0], m.offset[1], m.offset[2]);
+      const dQuaternion q{m.rotation[0], m.rotation[1], m.rotation[2], m.rotation[3]};
+      dGeomSetOffsetQuaternion(geom, q);
+    }
+    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::uintptr_t>(c.body_of_geom.size())));
+    c.body_of_geom.push_back(static_cast<int>(b));
+  }
+  // Joints: fixed, hinge (stops inside +-pi only) or slider; body 1 is the child.
+  std::vector<dJointID> joints(robot.joints.size(), nullptr);
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
+    if (groups.merged_joint[j]) continue;
+    const JointInstance& joint = robot.joints[j];
+    dBodyID parent =
+        bodies[static_cast<size_t>(groups.members[static_cast<size_t>(joint.parent)].group)];
+    dBodyID child =
+        bodies[static_cast<size_t>(groups.members[static_cast<size_t>(joint.child)].group)];
+    dJointID id;
+    if (joint.locked) {
+      id = dJointCreateFixed(world, nullptr);
+      dJointAttach(id, child, parent);
+      dJointSetFixed(id);
+    } else if (joint.type == JointType::kRevolute) {
+      id = dJointCreateHinge(world, nullptr);
+      dJointAttach(id, child, parent);
+      dJointSetHingeAnchor(id, joint.anchor[0], joint.anchor[1], joint.anchor[2]);
+      dJointSetHingeAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
+      if (joint.lower > -kPi) dJointSetHingeParam(id, dParamLoStop, joint.lower);
+      if (joint.upper < kPi) dJointSetHingeParam(id, dParamHiStop, joint.upper);
+      dJointSetHingeParam(id, dParamStopCFM, 0.0);
+    } else {
+      id = dJointCreateSlider(world, nullptr);
+      dJointAttach(id, child, parent);
+      dJointSetSliderAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
+      if (std::isfinite(joint.lower)) dJointSetSliderParam(id, dParamLoStop, joint.lower);
+      if (std::isfinite(joint.upper)) dJointSetSliderParam(id, dParamHiStop, joint.upper);
+      dJointSetSliderParam(id, dParamStopCFM, 0.0);
+    }
+    joints[j] = id;
+  }
+  // Servos: the controlled joints in controller order, then the held ones (target 0).
+  std::vector<Servo> servos;
+  const auto add_servo = [&](size_t j) {
+    const JointInstance& joint = robot.joints[j];
+    const bool hinge = joint.type == JointType::kRevolute;
+    if (joint.locked) {  // keeps its place in controller order, drives nothing
+      servos.push_back({nullptr, j, hinge, false, 0.0, 0.0});
+      return;
+    }
+    if (hinge) {
+      dJointSetHingeParam(joints[j], dParamFMax, joint.servo.max_effort);
+    } else {
+      dJointSetSliderParam(joints[j], dParamFMax, joint.servo.max_effort);
+    }
+    servos.push_back(
+        {joints[j], j, hinge, hinge && joint.cyclic, joint.servo.gain, joint.servo.max_speed});
+  };
+  for (const TargetRange& t : robot.controlled) add_servo(static_cast<size_t>(t.joint));
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
+    if (robot.joints[j].held && !robot.joints[j].locked) add_servo(j);
+  }
+  // Continuous angles of cyclic hinges: unwrapped after every step.
+  std::vector<double> last_raw(robot.joints.size(), 0.0), turned(robot.joints.size(), 0.0);
+  std::vector<size_t> cyclic;
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
+    const JointInstance& joint = robot.joints[j];
+    if (joint.cyclic && !joint.locked && joint.type == JointType::kRevolute) {
+      cyclic.push_back(j);
+      last_raw[j] = dJointGetHingeAngle(joints[j]);
+    }
+  }
+  std::vector<bool> is_cyclic(robot.joints.size(), false);
+  for (size_t j : cyclic) is_cyclic[j] = true;
+
+  std::uint32_t random_state = 0;
+  RandomScope random(random_state);
+  std::vector<double> target(servos.size(), 0.0);
+  const auto steps = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      for (size_t i = 0; i < servos.size(); ++i) {
+        const Servo& s = servos[i];
+        if (s.joint == nullptr) continue;
+        double position;
+        if (is_cyclic[s.index]) {
+          position = turned[s.index] + wrap(dJointGetHingeAngle(s.joint) - last_raw[s.index]);
+        } else {
+          position = s.hinge ? dJointGetHingeAngle(s.joint) : dJointGetSliderPosition(s.joint);
+        }
+        double error = target[i] - position;
+        if (s.cyclic) error = wrap(error);
+        const double v = std::clamp(s.gain * error, -s.max_speed, s.max_speed);
+        if (s.hinge) {
+          dJointSetHingeParam(s.joint, dParamVel, v);
+        } else {
+          dJointSetSliderParam(s.joint, dParamVel, v);
+        }
+      }
+      dSpaceCollide2(reinterpret_cast<dGeomID>(space), c.ground, &c, &near_ground);
+      if (robot.self_collision) dSpaceCollide(space, &c, &near_self);
+      if (p.direct_solver) {
+        dWorldStep(world, run.settings.step);
+      } else {
+        dWorldQuickStep(world, run.settings.step);
+      }
+      dJointGroupEmpty(c.group);
+      for (size_t j : cyclic) {
+        const double raw = dJointGetHingeAngle(joints[j]);
+        turned[j] += wrap(raw - last_raw[j]);
+        last_raw[j] = raw;
+      }
+    }
+  };
+  steps(run.warmup_steps);
+  for (const std::vector<double>& row : run.targets) {
+    std::copy(row.begin(), row.end(), target.begin());
+    steps(run.steps_per_control);
+  }
+
+  // Body 0's centre, as the plugin reports it: its group's position plus the rotated offset.
+  const GroupMember& m0 = groups.members[0];
+  const dReal* pos = dBodyGetPosition(bodies[static_cast<size_t>(m0.group)]);
+  Vec3 x{pos[0], pos[1], pos[2]};
+  if (!m0.is_frame) {
+    const dReal* r = dBodyGetRotation(bodies[static_cast<size_t>(m0.group)]);
+    const Vec3& o = m0.offset;
+    const Vec3 d{r[0] * o[0] + r[1] * o[1] + r[2] * o[2], r[4] * o[0] + r[5] * o[1] + r[6] * o[2],
+                 r[8] * o[0] + r[9] * o[1] + r[10] * o[2]};
+    x = {pos[0] + d[0], pos[1] + d[1], pos[2] + d[2]};
+  }
+  dJointGroupDestroy(c.group);
+  dSpaceDestroy(space);
+  dGeomDestroy(c.ground);
+  dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+  dWorldDestroy(world);
+  dThreadingFreeImplementation(threading);
+  return x;
+}
+
+}  // namespace morphodev::ode
