@@ -46,6 +46,16 @@ class SuiteFigures(TempDirCase):
             self.assertAlmostEqual(float(r["median"]), float(np.median(values)), places=5)
             self.assertEqual(int(r["n"]), len(values))
 
+    def test_the_authors_runs_are_drawn_over_nodev_growth_60_and_mr_60(self):
+        assert_image(self, self.out / "authors_runs.png")
+        assert_image(self, self.out / "authors_runs.pdf")
+
+    def test_a_missing_authors_data_folder_is_bad_input(self):
+        result = run_tool("analyze.py", self.tmp / "suite", "--authors-data", self.tmp / "none",
+                          "--out", self.tmp / "no_authors")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("none: --authors-data: expected a folder", result.stderr)
+
     def test_the_log_names_the_command(self):
         log = (self.out / "analysis_log.txt").read_text(encoding="utf-8")
         self.assertIn("command: morphodev analyze", log)

@@ -9,6 +9,9 @@ from . import figures, genome_graph, stats, style, tables
 from .errors import InputError
 from .results import load_results, load_robustness
 
+#: The authors' single-run data in a source tree (tools/analysis/morphodev_analysis/ -> data/).
+DEFAULT_AUTHORS_DATA = Path(__file__).resolve().parents[3] / "data" / "paper_2020"
+
 #: The study's 13 conditions (docs/study.md#conditions), used to say which ones a partial suite lacks.
 STUDY_CONDITIONS = (["nodev"] + [f"growth_{n}" for n in range(20, 121, 20)]
                     + [f"mr_{n}" for n in range(20, 121, 20)])
@@ -27,6 +30,9 @@ def parse_args(argv):
                                     "(default: the baseline and the best of each family)")
     p.add_argument("--out", help="output folder (default: DIR/analysis)")
     p.add_argument("--alpha", type=float, default=0.05, help="significance level (default 0.05)")
+    p.add_argument("--authors-data", help="folder of the authors' single-run data drawn over "
+                                          "NoDev, Growth-60 and MR-60 (default: the "
+                                          "repository's data/paper_2020, when present)")
     return p.parse_args(argv)
 
 
@@ -93,6 +99,11 @@ def main(argv=None):
     experiments.sort(key=lambda e: style.sort_key(e.name))
     names = [e.name for e in experiments]
 
+    authors_data = Path(args.authors_data) if args.authors_data else DEFAULT_AUTHORS_DATA
+    if args.authors_data and not authors_data.is_dir():
+        raise InputError(authors_data, "--authors-data", "expected a folder with the authors' "
+                                                         "*_mean_median_best_0.pkl files")
+
     if args.conditions:
         wanted, missing = _resolve(_split(args.conditions), names)
         for m in missing:
@@ -149,6 +160,8 @@ def main(argv=None):
         written += figures.best_run_curves(with_curves, colours, out_dir)
     else:
         notes.append("no generations.csv for the chosen conditions: no fitness-curve figures")
+    if authors_data.is_dir():
+        written += figures.authors_runs(experiments, colours, authors_data, out_dir)
     written += figures.final_boxplot(curve_exps, table, colours, baseline, out_dir,
                                      "final_fitness_selected",
                                      "Final-generation best fitness")

@@ -5,7 +5,9 @@ import matplotlib.pyplot as plt
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from . import stats, style
+from pathlib import Path
+
+from . import stats, study_data, style
 
 #: Perturbation names of the unperturbed re-test (normalised fitness 1 by definition): not drawn.
 REFERENCE_PERTURBATIONS = ("none", "")
@@ -49,6 +51,40 @@ def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
     ax.set_title("Median best fitness per generation (band: 25–75 % of runs)")
     _legend(ax, experiments)
     ax.set_xlim(left=0)
+    return style.save(fig, out_dir, stem)
+
+
+#: Conditions whose authors' single run is published (data/paper_2020/STEM_mean_median_best_0.pkl).
+AUTHORS_RUNS = {"nodev": "nodev", "growth_60": "growth", "mr_60": "rom"}
+
+
+def authors_runs(experiments, colours, data_dir, out_dir, stem="authors_runs"):
+    """Per condition of AUTHORS_RUNS: the median best fitness across runs with its 25-75 % band,
+    and over it the authors' single run (best and population median per generation)."""
+    pairs = [(e, Path(data_dir) / f"{AUTHORS_RUNS[e.name]}_mean_median_best_0.pkl")
+             for e in experiments if e.name in AUTHORS_RUNS and e.generations]
+    pairs = [(e, path) for e, path in pairs if path.is_file()]
+    if not pairs:
+        return []
+    fig, axes = plt.subplots(1, len(pairs), figsize=(3.3 * len(pairs), 3.0), sharey=True,
+                             squeeze=False)
+    for ax, (exp, path) in zip(axes[0], pairs):
+        bands = stats.generation_bands(exp)
+        c = colours[exp.name]
+        ax.fill_between(bands["generation"], bands["q25"], bands["q75"], color=c, alpha=0.2,
+                        linewidth=0)
+        ax.plot(bands["generation"], bands["median"], color=c, linewidth=1.4,
+                label=f"morphodev, median of {len(exp.generations)} runs")
+        authors = study_data.read_mean_median_best(path)
+        ax.plot(authors["generation"], authors["best"], color="black", linestyle="--",
+                linewidth=1.0, label="authors' run: best")
+        ax.plot(authors["generation"], authors["median"], color="black", linestyle=":",
+                linewidth=0.9, label="authors' run: population median")
+        ax.set_title(style.label(exp.name))
+        ax.set_xlabel("Generation")
+        ax.set_xlim(left=0)
+    axes[0][0].set_ylabel(style.FITNESS_LABEL)
+    axes[0][0].legend(loc="upper left", frameon=False, fontsize="small")
     return style.save(fig, out_dir, stem)
 
 
