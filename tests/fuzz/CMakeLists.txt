@@ -13,9 +13,10 @@ set(seeds_robot ${src}/experiments/robots ${invalid})
 set(seeds_genome ${valid} ${invalid})
 set(seeds_checkpoint ${CMAKE_CURRENT_SOURCE_DIR}/seeds/checkpoint)
 set(seeds_champion ${valid} ${invalid})
+set(seeds_multineat ${CMAKE_CURRENT_SOURCE_DIR}/seeds/multineat ${src}/data/paper_2020)
 
 get_property(fuzz_plugins GLOBAL PROPERTY MORPHODEV_PLUGIN_TARGETS)
-foreach(target experiment suite robot genome checkpoint champion)
+foreach(target experiment suite robot genome checkpoint champion multineat)
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
   if(MORPHODEV_FUZZ)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
@@ -39,7 +40,8 @@ foreach(target experiment suite robot genome checkpoint champion)
   else()
     add_test(NAME fuzz_replay:${target}
       COMMAND fuzz_${target} ${regressions} ${seeds_${target}})
-    set_tests_properties(fuzz_replay:${target} PROPERTIES LABELS fuzz-replay
+    # A regression that hangs again fails at the timeout (the replays take seconds).
+    set_tests_properties(fuzz_replay:${target} PROPERTIES LABELS fuzz-replay TIMEOUT 300
       ENVIRONMENT "MORPHODEV_PLUGIN_PATH=")
   endif()
 endforeach()

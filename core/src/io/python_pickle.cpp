@@ -10,15 +10,24 @@
 namespace morphodev {
 namespace {
 
-/// One value on the pickle machine's stack.
+/// One value on the pickle machine's stack. Values are shared, as Python's objects are: GET
+/// pushes the object PUT, not a copy, so a pickle cannot grow memory faster than its size.
 struct Value {
   enum class Kind { mark, none, string, tuple, global, object } kind = Kind::none;
-  std::string text;          // string: the bytes; global: the module
-  std::string name;          // global and object: the class name
-  std::vector<Value> items;  // tuple: the items; object: the constructor arguments
-  bool has_state = false;    // object: BUILD was applied
-  std::string state;         // object: the state string
+  std::string text;                          // string: the bytes; global: the module
+  std::string name;                          // global and object: the class name
+  std::vector<std::shared_ptr<Value>> items;  // tuple: the items; object: constructor arguments
+  bool has_state = false;                    // object: BUILD was applied
+  std::string state;                         // object: the state string
 };
+
+using ValuePtr = std::shared_ptr<Value>;
+
+ValuePtr make_value(Value::Kind kind) {
+  auto v = std::make_shared<Value>();
+  v->kind = kind;
+  return v;
+}
 
 class Reader {
  public:
@@ -31,39 +40,37 @@ class Reader {
       const char op = bytes_[at_++];
       switch (op) {
         case 'c': {
-          Value v;
-          v.kind = Value::Kind::global;
-          v.text = line(start);
-          v.name = line(start);
+          ValuePtr v = make_value(Value::Kind::global);
+          v->text = line(start);
+          v->name = line(start);
           push(std::move(v));
           break;
         }
-        case '(': {
-          Value v;
-          v.kind = Value::Kind::mark;
-          push(std::move(v));
+        case '(':
+          push(make_value(Value::Kind::mark));
           break;
-        }
         case 't': {
-          Value v;
-          v.kind = Value::Kind::tuple;
-          v.items = pop_to_mark(start);
+          ValuePtr v = make_value(Value::Kind::tuple);
+          v->items = pop_to_mark(start);
+          // Only strings and None are ever used (as REDUCE arguments); refusing the rest here
+          // also keeps tuples from nesting.
+          for (const ValuePtr& item : v->items) {
+            if (item->kind != Value::Kind::string && item->kind != Value::Kind::none) {
+              fail(start, "tuple items other than strings or None are not supported");
+            }
+          }
           push(std::move(v));
           break;
         }
-        case ')': {
-          Value v;
-          v.kind = Value::Kind::tuple;
-          push(std::move(v));
+        case ')':
+          push(make_value(Value::Kind::tuple));
           break;
-        }
         case 'N':
-          push(Value{});
+          push(make_value(Value::Kind::none));
           break;
         case 'S': {
-          Value v;
-          v.kind = Value::Kind::string;
-          v.text = quoted(start, line(start));
+          ValuePtr v = make_value(Value::Kind::string);
+          v->text = quoted(start, line(start));
           push(std::move(v));
           break;
         }
@@ -78,44 +85,39 @@ class Reader {
           break;
         }
         case 'R': {
-          Value args = pop(start);
-          Value callable = pop(start);
-          if (args.kind != Value::Kind::tuple || callable.kind != Value::Kind::global) {
+          const ValuePtr args = pop(start);
+          const ValuePtr callable = pop(start);
+          if (args->kind != Value::Kind::tuple || callable->kind != Value::Kind::global) {
             fail(start, "REDUCE needs a class and an argument tuple");
           }
-          for (const Value& a : args.items) {
-            if (a.kind != Value::Kind::string && a.kind != Value::Kind::none) {
-              fail(start, "REDUCE arguments other than strings or None are not supported");
-            }
-          }
-          Value v;
-          v.kind = Value::Kind::object;
-          v.text = callable.text;
-          v.name = callable.name;
-          v.items = std::move(args.items);
+          ValuePtr v = make_value(Value::Kind::object);
+          v->text = callable->text;
+          v->name = callable->name;
+          v->items = args->items;
           push(std::move(v));
           break;
         }
         case 'b': {
-          Value state = pop(start);
-          if (stack_.empty() || stack_.back().kind != Value::Kind::object ||
-              stack_.back().has_state) {
+          const ValuePtr state = pop(start);
+          if (stack_.empty() || stack_.back()->kind != Value::Kind::object ||
+              stack_.back()->has_state) {
             fail(start, "BUILD needs an object without state below its state");
           }
-          if (state.kind != Value::Kind::string) fail(start, "expected a string as the state");
-          stack_.back().has_state = true;
-          stack_.back().state = std::move(state.text);
+          if (state->kind != Value::Kind::string) fail(start, "expected a string as the state");
+          stack_.back()->has_state = true;
+          stack_.back()->state = state->text;
           break;
         }
         case '.': {
-          if (stack_.size() != 1 || stack_.back().kind != Value::Kind::object ||
-              !stack_.back().has_state) {
+          if (stack_.size() != 1 || stack_.back()->kind != Value::Kind::object ||
+              !stack_.back()->has_state) {
             fail(start, "expected the pickle to hold one object with a string state");
           }
           // Python stops reading at STOP; a file may end with a newline after it.
           const std::size_t rest = bytes_.find_first_not_of(" \t\r\n", at_);
           if (rest != std::string::npos) fail(rest, "bytes after STOP ('.')");
-          return PickledObject{stack_.back().text, stack_.back().name, stack_.back().state};
+          const Value& object = *stack_.back();
+          return PickledObject{object.text, object.name, object.state};
         }
         default: {
           const unsigned char c = static_cast<unsigned char>(op);
@@ -224,28 +226,27 @@ class Reader {
     return out;
   }
 
-  void push(Value v) { stack_.push_back(std::move(v)); }
+  void push(ValuePtr v) { stack_.push_back(std::move(v)); }
 
-  const Value& top(std::size_t start) const {
+  const ValuePtr& top(std::size_t start) const {
     if (stack_.empty()) fail(start, "PUT on an empty stack");
     return stack_.back();
   }
 
-  Value pop(std::size_t start) {
-    if (stack_.empty() || stack_.back().kind == Value::Kind::mark) {
+  ValuePtr pop(std::size_t start) {
+    if (stack_.empty() || stack_.back()->kind == Value::Kind::mark) {
       fail(start, "the stack holds too few values");
     }
-    Value v = std::move(stack_.back());
+    ValuePtr v = std::move(stack_.back());
     stack_.pop_back();
     return v;
   }
 
-  std::vector<Value> pop_to_mark(std::size_t start) {
+  std::vector<ValuePtr> pop_to_mark(std::size_t start) {
     std::size_t mark = stack_.size();
-    while (mark > 0 && stack_[mark - 1].kind != Value::Kind::mark) --mark;
+    while (mark > 0 && stack_[mark - 1]->kind != Value::Kind::mark) --mark;
     if (mark == 0) fail(start, "TUPLE without a MARK");
-    std::vector<Value> items(std::make_move_iterator(stack_.begin() + static_cast<long>(mark)),
-                             std::make_move_iterator(stack_.end()));
+    std::vector<ValuePtr> items(stack_.begin() + static_cast<long>(mark), stack_.end());
     stack_.resize(mark - 1);
     return items;
   }
@@ -253,8 +254,8 @@ class Reader {
   const std::string& bytes_;
   const std::string& file_;
   std::size_t at_ = 0;
-  std::vector<Value> stack_;
-  std::map<int, Value> memo_;
+  std::vector<ValuePtr> stack_;
+  std::map<int, ValuePtr> memo_;
 };
 
 }  // namespace
