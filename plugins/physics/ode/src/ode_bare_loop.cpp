@@ -7,6 +7,7 @@
 #include <ode/ode.h>
 
 #include "body_groups.hpp"
+#include "collision_filter.hpp"
 #include "ode_runtime.hpp"
 
 namespace morphodev::ode {
@@ -127,6 +128,7 @@ Vec3 bare_evaluation(const RobotInstance& robot, const OdeParameters& p, const R
     bodies.push_back(body);
   }
   // Geoms: every body that touches the ground or (with self-collision) another body.
+  std::vector<dGeomID> geoms;
   for (size_t b = 0; b < robot.bodies.size(); ++b) {
     const BodyInstance& body = robot.bodies[b];
     if (!body.collides_with_ground && !robot.self_collision) continue;
@@ -142,7 +144,9 @@ Vec3 bare_evaluation(const RobotInstance& robot, const OdeParameters& p, const R
     }
     dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::uintptr_t>(c.body_of_geom.size())));
     c.body_of_geom.push_back(static_cast<int>(b));
+    geoms.push_back(geom);
   }
+  filter_self_collision_pairs(robot, geoms, c.body_of_geom);
   // Joints: fixed, hinge (stops inside +-pi only) or slider; body 1 is the child.
   std::vector<dJointID> joints(robot.joints.size(), nullptr);
   for (size_t j = 0; j < robot.joints.size(); ++j) {
@@ -219,7 +223,7 @@ Vec3 bare_evaluation(const RobotInstance& robot, const OdeParameters& p, const R
         if (s.joint == nullptr) continue;
         double position;
         if (is_cyclic[s.index]) {
-          position = turned[s.index] + wrap(dJointGetHingeAngle(s.joint) - last_raw[s.index]);
+          position = turned[s.index];  // unwrapped after the last step
         } else {
           position = s.hinge ? dJointGetHingeAngle(s.joint) : dJointGetSliderPosition(s.joint);
         }

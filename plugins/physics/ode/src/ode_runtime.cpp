@@ -6,9 +6,15 @@
 
 namespace {
 
+// Initial-exec TLS: QuickStep calls dRand() for every constraint row it reorders, and the
+// default model of a dlopen'ed library reaches these through __tls_get_addr on every call (about
+// 1 % of a study evaluation). glibc keeps spare static TLS for such small variables.
+#define MORPHODEV_FAST_TLS __attribute__((tls_model("initial-exec")))
+
 // The random state dRand() advances on this thread; null outside a RandomScope.
-thread_local std::uint32_t* t_random_state = nullptr;
-thread_local std::uint32_t t_fallback_state = 0;
+thread_local std::uint32_t* t_random_state MORPHODEV_FAST_TLS = nullptr;
+thread_local std::uint32_t t_fallback_state MORPHODEV_FAST_TLS = 0;
+thread_local bool t_allocated MORPHODEV_FAST_TLS = false;  // dAllocateODEDataForThread done
 
 std::once_flag g_init_once;
 bool g_per_simulation = false;  // written once under g_init_once, read-only afterwards
@@ -40,10 +46,9 @@ void prepare_thread() {
     t_random_state = nullptr;
     g_per_simulation = probe != 12345u;
   });
-  thread_local bool allocated = false;
-  if (!allocated) {
+  if (!t_allocated) {
     dAllocateODEDataForThread(dAllocateMaskAll);
-    allocated = true;
+    t_allocated = true;
   }
 }
 

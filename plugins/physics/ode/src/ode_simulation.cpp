@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "collision_filter.hpp"
 #include "ode_runtime.hpp"
 
 namespace morphodev::ode {
@@ -169,6 +170,8 @@ void OdeSimulation::build_bodies() {
     dBodySetAutoDisableFlag(body, 0);
     ode_bodies_.push_back(body);
   }
+  std::vector<dGeomID> geoms;
+  std::vector<int> body_of_geom;
   for (size_t b = 0; b < robot_.bodies.size(); ++b) {
     const BodyInstance& body = robot_.bodies[b];
     if (!body.collides_with_ground && !robot_.self_collision) continue;
@@ -186,7 +189,10 @@ void OdeSimulation::build_bodies() {
     dGeomSetData(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(geom_info_.size())));
     geom_info_.push_back(GeomInfo{static_cast<int>(b), body.collides_with_ground});
     if (body.collides_with_ground) ground_geoms_.push_back(box);
+    geoms.push_back(box);
+    body_of_geom.push_back(static_cast<int>(b));
   }
+  filter_self_collision_pairs(robot_, geoms, body_of_geom);
 }
 
 void OdeSimulation::build_joints() {
@@ -374,8 +380,9 @@ double OdeSimulation::joint_position(size_t joint) const {
   dJointID id = ode_joints_[joint];
   if (id == nullptr || robot_.joints[joint].locked) return 0.0;
   if (turns_of_joint_[joint] >= 0) {
-    const Turns& t = turns_[static_cast<size_t>(turns_of_joint_[joint])];
-    return t.angle + wrap_angle(dJointGetHingeAngle(id) - t.last_raw);
+    // track_turns() read the raw angle after the last step (or at construction) and nothing
+    // moved since, so the continuous angle is the accumulated one.
+    return turns_[static_cast<size_t>(turns_of_joint_[joint])].angle;
   }
   return robot_.joints[joint].type == JointType::kRevolute ? dJointGetHingeAngle(id)
                                                            : dJointGetSliderPosition(id);
