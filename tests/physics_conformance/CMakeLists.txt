@@ -5,6 +5,7 @@ add_executable(test_physics_conformance
   conformance_main.cpp
   conformance_context.cpp
   conformance_test.cpp
+  contract_test.cpp
   robot_features_test.cpp)
 target_link_libraries(test_physics_conformance PRIVATE Catch2::Catch2 morphodev::core
                                                        Threads::Threads)

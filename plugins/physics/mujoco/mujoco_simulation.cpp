@@ -1,8 +1,6 @@
 #include "mujoco_simulation.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -10,28 +8,28 @@ namespace morphodev::mujoco {
 
 MujocoSimulation::MujocoSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
                                    std::shared_ptr<const mjModel> model, double servo_velocity_gain)
-    : robot_(robot),
-      settings_(settings),
+    : Simulation(robot, settings),
       velocity_gain_(servo_velocity_gain),
-      model_(std::move(model)) {
-  data_ = mj_makeData(model_.get());
-  for (size_t b = 0; b < robot_.bodies.size(); ++b) {
+      step_(settings.step),
+      model_(std::move(model)),
+      data_(mj_makeData(model_.get())) {
+  for (size_t b = 0; b < robot.bodies.size(); ++b) {
     const int id = mj_name2id(model_.get(), mjOBJ_BODY, body_name(b).c_str());
     body_ids_.push_back(id);
     const int joint = model_->body_jntadr[id];
     if (model_->body_jntnum[id] == 1 && model_->jnt_type[joint] == mjJNT_FREE) {
-      const Vec3& v = robot_.bodies[b].initial_velocity;  // free joint: linear velocity first
+      const Vec3& v = robot.bodies[b].initial_velocity;  // free joint: linear velocity first
       std::copy(v.begin(), v.end(), data_->qvel + model_->jnt_dofadr[joint]);
     }
   }
-  for (size_t j = 0; j < robot_.joints.size(); ++j) {
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
     const int id = mj_name2id(model_.get(), mjOBJ_JOINT, ("j" + std::to_string(j)).c_str());
     joint_qpos_.push_back(id < 0 ? -1 : model_->jnt_qposadr[id]);
   }
-  for (size_t k = 0; k < robot_.controlled.size(); ++k) {
-    const JointInstance& joint = robot_.joints[static_cast<size_t>(robot_.controlled[k].joint)];
+  for (const TargetRange& c : robot.controlled) {
+    const JointInstance& joint = robot.joints[static_cast<size_t>(c.joint)];
     Servo servo;
-    const std::string name = "j" + std::to_string(robot_.controlled[k].joint);
+    const std::string name = "j" + std::to_string(c.joint);
     if (const int id = mj_name2id(model_.get(), mjOBJ_JOINT, name.c_str()); id >= 0) {
       servo.qpos = model_->jnt_qposadr[id];
       servo.dof = model_->jnt_dofadr[id];
@@ -43,37 +41,22 @@ MujocoSimulation::MujocoSimulation(const RobotInstance& robot, const PhysicsSett
   }
   unit_.assign(static_cast<size_t>(model_->nv), 0.0);
   mj_step1(model_.get(), data_);
-  observation_.bodies.resize(robot_.bodies.size());
-  observation_.joint_positions.resize(robot_.joints.size());
-  check_sanity();
+  start();
 }
 
 MujocoSimulation::~MujocoSimulation() {
   mj_deleteData(data_);
 }
 
-void MujocoSimulation::set_targets(const std::vector<double>& targets) {
-  if (targets.size() != servos_.size()) {
-    throw std::invalid_argument("physics.mujoco: " + std::to_string(targets.size()) +
-                                " targets given, " + std::to_string(servos_.size()) +
-                                " controlled joints");
-  }
-  for (size_t k = 0; k < targets.size(); ++k) {
-    if (!std::isfinite(targets[k])) sane_ = false;
-    servos_[k].target = targets[k];
-  }
-  observation_.sane = sane_;
+void MujocoSimulation::do_set_targets(const std::vector<double>& targets) {
+  for (size_t k = 0; k < targets.size(); ++k) servos_[k].target = targets[k];
 }
 
-void MujocoSimulation::step() {
-  ++steps_;
-  observation_stale_ = true;
-  if (!sane_) return;
+bool MujocoSimulation::do_step() {
   // ODE's motor law: target speed from the position error, reached if max_effort allows. The
   // servo pushes with k (v* - v) plus the joint's gravity and Coriolis load (MuJoCo's qfrc_bias),
   // k = k_v I / (I + h k_v) for the joint's inertia I: an implicit velocity servo of gain k_v
   // written explicitly, which closes at most the whole speed error within one step h.
-  const double h = settings_.step;
   for (const Servo& s : servos_) {
     if (s.dof < 0) continue;
     const double target_speed =
@@ -83,51 +66,26 @@ void MujocoSimulation::step() {
     unit_[static_cast<size_t>(s.dof)] = 1.0;
     mj_solveM(model_.get(), data_, unit_.data(), unit_.data(), 1);
     const double inertia = 1.0 / unit_[static_cast<size_t>(s.dof)];
-    const double k = velocity_gain_ * inertia / (inertia + h * velocity_gain_);
+    const double k = velocity_gain_ * inertia / (inertia + step_ * velocity_gain_);
     const double force = k * (target_speed - data_->qvel[s.dof]) + data_->qfrc_bias[s.dof];
     data_->qfrc_applied[s.dof] = std::clamp(force, -s.max_effort, s.max_effort);
   }
   mj_step2(model_.get(), data_);
   mj_step1(model_.get(), data_);
-  check_sanity();
-}
-
-void MujocoSimulation::check_sanity() {
-  if (!sane_) return;
   // MuJoCo resets the data after a bad position, velocity or acceleration, drops contacts when
   // its buffers are full, and counts a warning.
   for (int w :
        {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
-    if (data_->warning[w].number > 0) sane_ = false;
+    if (data_->warning[w].number > 0) return false;
   }
-  const double max_speed2 = 50.0 * 50.0, max_spin2 = 500.0 * 500.0, max_depth = 0.05;
-  for (size_t b = 0; b < robot_.bodies.size() && sane_; ++b) {
-    const int id = body_ids_[b];
-    mjtNum v[6];  // angular, then linear, at the body frame, world axes
-    mj_objectVelocity(model_.get(), data_, mjOBJ_BODY, id, v, 0);
-    const double w2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    const double v2 = v[3] * v[3] + v[4] * v[4] + v[5] * v[5];
-    // Lowest corner of the box: centre z minus the half extents projected on world z.
-    const mjtNum* r = data_->xmat + 9 * id;
-    const Vec3& size = robot_.bodies[b].size;
-    const double lowest =
-        data_->xpos[3 * id + 2] -
-        0.5 * (std::abs(r[6]) * size[0] + std::abs(r[7]) * size[1] + std::abs(r[8]) * size[2]);
-    const bool deep = robot_.bodies[b].collides_with_ground && !(lowest >= -max_depth);
-    if (!(v2 <= max_speed2 && w2 <= max_spin2) || deep) sane_ = false;
-  }
-  observation_.sane = sane_;
+  return true;
 }
 
-const Observation& MujocoSimulation::observe() {
-  if (!observation_stale_) return observation_;
-  observation_stale_ = false;
-  observation_.time = static_cast<double>(steps_) * settings_.step;
-  observation_.sane = sane_;
-  for (size_t b = 0; b < robot_.bodies.size(); ++b) {
+void MujocoSimulation::do_observe(Observation& observation) {
+  for (size_t b = 0; b < body_ids_.size(); ++b) {
     const int id = body_ids_[b];
-    BodyState& state = observation_.bodies[b];
-    mjtNum v[6];
+    BodyState& state = observation.bodies[b];
+    mjtNum v[6];  // angular, then linear, at the body frame, world axes
     mj_objectVelocity(model_.get(), data_, mjOBJ_BODY, id, v, 0);
     state.pose.position = {data_->xpos[3 * id], data_->xpos[3 * id + 1], data_->xpos[3 * id + 2]};
     state.pose.orientation = {data_->xquat[4 * id], data_->xquat[4 * id + 1],
@@ -135,10 +93,9 @@ const Observation& MujocoSimulation::observe() {
     state.angular_velocity = {v[0], v[1], v[2]};
     state.linear_velocity = {v[3], v[4], v[5]};
   }
-  for (size_t j = 0; j < robot_.joints.size(); ++j) {
-    observation_.joint_positions[j] = joint_qpos_[j] < 0 ? 0.0 : data_->qpos[joint_qpos_[j]];
+  for (size_t j = 0; j < joint_qpos_.size(); ++j) {
+    observation.joint_positions[j] = joint_qpos_[j] < 0 ? 0.0 : data_->qpos[joint_qpos_[j]];
   }
-  return observation_;
 }
 
 }  // namespace morphodev::mujoco

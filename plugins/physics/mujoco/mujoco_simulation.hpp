@@ -1,9 +1,8 @@
 #pragma once
 
 /// @file
-/// One MuJoCo model and data simulating one robot on a ground plane.
+/// One MuJoCo data simulating one robot on a ground plane.
 
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -12,7 +11,6 @@
 #include "morphodev/physics.hpp"
 #include "morphodev/robot_instance.hpp"
 #include "mujoco_model.hpp"
-#include "mujoco_parameters.hpp"
 
 namespace morphodev::mujoco {
 
@@ -27,14 +25,6 @@ class MujocoSimulation final : public Simulation {
   MujocoSimulation(const MujocoSimulation&) = delete;
   MujocoSimulation& operator=(const MujocoSimulation&) = delete;
 
-  /// Sets the servo targets; a non-finite target marks the state insane.
-  void set_targets(const std::vector<double>& targets) override;
-  /// One physics step: servo forces, then mj_step2 and mj_step1 (so the data describe the
-  /// new state). Does nothing once insane.
-  void step() override;
-  /// The state after the last step, computed lazily once per step.
-  const Observation& observe() override;
-
  private:
   struct Servo {
     int qpos = 0;
@@ -45,21 +35,22 @@ class MujocoSimulation final : public Simulation {
     double target = 0.0;
   };
 
-  void check_sanity();
+  /// Stores the servo targets.
+  void do_set_targets(const std::vector<double>& targets) override;
+  /// Servo forces, then mj_step2 and mj_step1 (so the data describe the new state); false
+  /// when MuJoCo reset its data or dropped contacts.
+  bool do_step() override;
+  /// Every body's pose and velocity, every joint's position.
+  void do_observe(Observation& observation) override;
 
-  RobotInstance robot_;
-  PhysicsSettings settings_;
   double velocity_gain_;
+  double step_;
   std::shared_ptr<const mjModel> model_;
   mjData* data_ = nullptr;
   std::vector<int> body_ids_;    // MuJoCo body id per robot body
   std::vector<int> joint_qpos_;  // qpos address per robot joint, -1 when locked
   std::vector<Servo> servos_;    // one per controlled joint, in controller order
   std::vector<mjtNum> unit_;     // scratch vector of nv
-  std::int64_t steps_ = 0;
-  Observation observation_;
-  bool observation_stale_ = true;
-  bool sane_ = true;
 };
 
 }  // namespace morphodev::mujoco

@@ -9,10 +9,6 @@
 namespace morphodev::simbody {
 namespace {
 
-constexpr double kMaxLinearSpeed = 50.0;    // m/s
-constexpr double kMaxAngularSpeed = 500.0;  // rad/s
-constexpr double kMinHeight = -0.05;        // m, centre of mass below the ground plane
-
 std::unique_ptr<SimTK::Integrator> make_integrator(const SimTK::MultibodySystem& system,
                                                    const SimbodyParameters& p, double step) {
   const double h = step / p.substeps;
@@ -53,30 +49,11 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const SimTK::MultibodySystem&
   return integ;
 }
 
-bool finite(const Vec3& v) {
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
-
-double norm(const Vec3& v) {
-  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
-bool sane(const BodyState& b) {
-  const Quaternion& q = b.pose.orientation;
-  if (!finite(b.pose.position) || !finite(b.linear_velocity) || !finite(b.angular_velocity) ||
-      !std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]) ||
-      !std::isfinite(q[3])) {
-    return false;
-  }
-  return norm(b.linear_velocity) <= kMaxLinearSpeed &&
-         norm(b.angular_velocity) <= kMaxAngularSpeed && b.pose.position[2] >= kMinHeight;
-}
-
 }  // namespace
 
 SimbodySimulation::SimbodySimulation(const RobotInstance& robot, const PhysicsSettings& settings,
                                      const SimbodyParameters& params)
-    : robot_(robot), settings_(settings), params_(params) {
+    : Simulation(robot, settings), robot_(robot), settings_(settings), params_(params) {
   if (!(settings.step > 0.0) || !std::isfinite(settings.step)) {
     throw std::invalid_argument("physics step must be a positive number of seconds");
   }
@@ -99,16 +76,10 @@ SimbodySimulation::SimbodySimulation(const RobotInstance& robot, const PhysicsSe
     set_start_state(*model_, robot_, start);
     integrator_->initialize(start);
   }
-  observation_.bodies.resize(robot_.bodies.size());
-  observation_.joint_positions.resize(robot_.joints.size());
-  update_observation();
+  start();
 }
 
-void SimbodySimulation::set_targets(const std::vector<double>& targets) {
-  if (targets.size() != robot_.controlled.size()) {
-    throw std::invalid_argument("expected " + std::to_string(robot_.controlled.size()) +
-                                " joint targets, got " + std::to_string(targets.size()));
-  }
+void SimbodySimulation::do_set_targets(const std::vector<double>& targets) {
   for (size_t i = 0; i < targets.size(); ++i) {
     targets_[static_cast<size_t>(robot_.controlled[i].joint)] = targets[i];
   }
@@ -136,14 +107,9 @@ void SimbodySimulation::update_servo_speeds() {
   }
 }
 
-void SimbodySimulation::step() {
+bool SimbodySimulation::do_step() {
   const long long next = steps_ + 1;
-  if (!observation_.sane) {
-    // A broken simulation only lets time pass.
-    steps_ = next;
-    observation_.time = static_cast<double>(steps_) * settings_.step;
-    return;
-  }
+  steps_ = next;
   try {
     update_servo_speeds();
     if (implicit_) {
@@ -154,13 +120,9 @@ void SimbodySimulation::step() {
       advance(static_cast<double>(next) * settings_.step);
     }
   } catch (const std::exception&) {
-    steps_ = next;
-    observation_.time = static_cast<double>(steps_) * settings_.step;
-    observation_.sane = false;
-    return;
+    return false;
   }
-  steps_ = next;
-  update_observation();
+  return true;
 }
 
 void SimbodySimulation::advance(double end) {
@@ -174,11 +136,9 @@ void SimbodySimulation::advance(double end) {
   }
 }
 
-void SimbodySimulation::update_observation() {
+void SimbodySimulation::do_observe(Observation& observation) {
   const SimTK::State& state = this->state();
   model_->system.realize(state, SimTK::Stage::Velocity);
-  observation_.time = static_cast<double>(steps_) * settings_.step;
-  bool ok = true;
   for (size_t b = 0; b < robot_.bodies.size(); ++b) {
     const SimTK::MobilizedBody& mobod = model_->bodies[b];
     const SimTK::Transform& host = mobod.getBodyTransform(state);
@@ -186,20 +146,17 @@ void SimbodySimulation::update_observation() {
     SimTK::SpatialVec v = mobod.getBodyVelocity(state);
     v[1] += v[0] % (host.R() * model_->offsets[b].p());
     const SimTK::Quaternion q = x.R().convertRotationToQuaternion();
-    BodyState& out = observation_.bodies[b];
+    BodyState& out = observation.bodies[b];
     out.pose.position = {x.p()[0], x.p()[1], x.p()[2]};
     out.pose.orientation = {q[0], q[1], q[2], q[3]};
     out.angular_velocity = {v[0][0], v[0][1], v[0][2]};
     out.linear_velocity = {v[1][0], v[1][1], v[1][2]};
-    ok = ok && sane(out);
   }
   for (size_t j = 0; j < robot_.joints.size(); ++j) {
     const ModelJoint& mj = model_->joints[j];
-    observation_.joint_positions[j] =
+    observation.joint_positions[j] =
         mj.kind == MobilizerKind::kWeld ? 0.0 : mj.child.getOneQ(state, SimTK::MobilizerQIndex(0));
-    ok = ok && std::isfinite(observation_.joint_positions[j]);
   }
-  observation_.sane = ok;
 }
 
 }  // namespace morphodev::simbody

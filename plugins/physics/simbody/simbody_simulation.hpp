@@ -24,23 +24,19 @@ class SimbodySimulation final : public Simulation {
   SimbodySimulation(const RobotInstance& robot, const PhysicsSettings& settings,
                     const SimbodyParameters& params);
 
-  /// Sets the servo targets of the controlled joints.
-  /// @throws std::invalid_argument when the count differs from robot.controlled.size().
-  void set_targets(const std::vector<double>& targets) override;
-
-  /// Advances exactly one physics step; a no-op once the state is not sane.
-  void step() override;
-
-  /// The state after the last step.
-  const Observation& observe() override { return observation_; }
-
   /// Number of contact spheres in the model (for tests and benchmarks).
   int contact_spheres() const { return model_->contact_spheres; }
 
  private:
+  /// Stores the servo targets of the controlled joints.
+  void do_set_targets(const std::vector<double>& targets) override;
+  /// Advances exactly one physics step; false when the integrator fails.
+  bool do_step() override;
+  /// Every robot body's state from its mobilized body.
+  void do_observe(Observation& observation) override;
+
   void update_servo_speeds();
   void advance(double end);
-  void update_observation();
   const SimTK::State& state() const { return implicit_ ? state_ : integrator_->getState(); }
 
   RobotInstance robot_;
@@ -52,7 +48,6 @@ class SimbodySimulation final : public Simulation {
   SimTK::State state_;
   std::vector<double> targets_;  // per RobotInstance joint, relative to the start pose
   long long steps_ = 0;
-  Observation observation_;
 };
 
 }  // namespace morphodev::simbody

@@ -83,7 +83,10 @@ RobotInstance checked_robot(const RobotInstance& robot) {
 
 OdeSimulation::OdeSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
                              const OdeParameters& parameters)
-    : robot_(checked_robot(robot)), settings_(settings), parameters_(parameters) {
+    : Simulation(robot, settings),
+      robot_(checked_robot(robot)),
+      settings_(settings),
+      parameters_(parameters) {
   if (!(std::isfinite(settings.step) && settings.step > 0.0)) refuse("step must be > 0");
   if (!std::isfinite(settings.gravity)) refuse("gravity must be finite");
   prepare_thread();
@@ -118,10 +121,7 @@ OdeSimulation::OdeSimulation(const RobotInstance& robot, const PhysicsSettings& 
 
   build_bodies();
   build_joints();
-
-  observation_.bodies.resize(robot_.bodies.size());
-  observation_.joint_positions.resize(robot_.joints.size());
-  check_sanity();
+  start();
 }
 
 OdeSimulation::~OdeSimulation() {
@@ -188,7 +188,6 @@ void OdeSimulation::build_bodies() {
     }
     dGeomSetData(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(geom_info_.size())));
     geom_info_.push_back(GeomInfo{static_cast<int>(b), body.collides_with_ground});
-    if (body.collides_with_ground) ground_geoms_.push_back(box);
     geoms.push_back(box);
     body_of_geom.push_back(static_cast<int>(b));
   }
@@ -278,25 +277,11 @@ void OdeSimulation::track_turns() {
   }
 }
 
-void OdeSimulation::set_targets(const std::vector<double>& targets) {
-  if (targets.size() != servos_.size()) {
-    throw std::invalid_argument("physics.ode: " + std::to_string(targets.size()) +
-                                " targets given, " + std::to_string(servos_.size()) +
-                                " controlled joints");
-  }
-  for (size_t k = 0; k < targets.size(); ++k) {
-    if (!std::isfinite(targets[k])) {
-      sane_ = false;
-      observation_.sane = false;
-    }
-    servos_[k].target = targets[k];
-  }
+void OdeSimulation::do_set_targets(const std::vector<double>& targets) {
+  for (size_t k = 0; k < targets.size(); ++k) servos_[k].target = targets[k];
 }
 
-void OdeSimulation::step() {
-  ++steps_;
-  observation_stale_ = true;
-  if (!sane_) return;
+bool OdeSimulation::do_step() {
   prepare_thread();
   for (const Servo& servo : servos_) drive(servo);
   for (const Servo& servo : held_) drive(servo);
@@ -311,7 +296,7 @@ void OdeSimulation::step() {
   }
   dJointGroupEmpty(contact_group_);
   track_turns();
-  check_sanity();
+  return true;
 }
 
 void OdeSimulation::collide() {
@@ -347,35 +332,6 @@ void OdeSimulation::add_contacts(dGeomID a, dGeomID b) {
   }
 }
 
-void OdeSimulation::check_sanity() {
-  if (!sane_) return;
-  const double v2 = limits_.max_linear_speed * limits_.max_linear_speed;
-  const double w2 = limits_.max_angular_speed * limits_.max_angular_speed;
-  for (dBodyID body : ode_bodies_) {
-    const dReal* p = dBodyGetPosition(body);
-    const dReal* v = dBodyGetLinearVel(body);
-    const dReal* w = dBodyGetAngularVel(body);
-    const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    // Written so that NaN fails every test.
-    if (!(std::isfinite(p[0] + p[1] + p[2]) && vv <= v2 && ww <= w2)) {
-      sane_ = false;
-      break;
-    }
-  }
-  if (sane_) {
-    for (dGeomID geom : ground_geoms_) {
-      dReal aabb[6];
-      dGeomGetAABB(geom, aabb);
-      if (!(aabb[4] >= -limits_.max_penetration)) {
-        sane_ = false;
-        break;
-      }
-    }
-  }
-  observation_.sane = sane_;
-}
-
 double OdeSimulation::joint_position(size_t joint) const {
   dJointID id = ode_joints_[joint];
   if (id == nullptr || robot_.joints[joint].locked) return 0.0;
@@ -388,11 +344,7 @@ double OdeSimulation::joint_position(size_t joint) const {
                                                            : dJointGetSliderPosition(id);
 }
 
-const Observation& OdeSimulation::observe() {
-  if (!observation_stale_) return observation_;
-  observation_stale_ = false;
-  observation_.time = static_cast<double>(steps_) * settings_.step;
-  observation_.sane = sane_;
+void OdeSimulation::do_observe(Observation& observation) {
   for (size_t b = 0; b < robot_.bodies.size(); ++b) {
     const GroupMember& member = groups_.members[b];
     dBodyID body = ode_bodies_[static_cast<size_t>(member.group)];
@@ -400,7 +352,7 @@ const Observation& OdeSimulation::observe() {
     const dReal* q = dBodyGetQuaternion(body);
     const dReal* v = dBodyGetLinearVel(body);
     const dReal* w = dBodyGetAngularVel(body);
-    BodyState& state = observation_.bodies[b];
+    BodyState& state = observation.bodies[b];
     state.angular_velocity = {w[0], w[1], w[2]};
     if (member.is_frame) {
       state.pose.position = {p[0], p[1], p[2]};
@@ -418,9 +370,8 @@ const Observation& OdeSimulation::observe() {
                              v[2] + w[0] * d[1] - w[1] * d[0]};
   }
   for (size_t j = 0; j < robot_.joints.size(); ++j) {
-    observation_.joint_positions[j] = joint_position(j);
+    observation.joint_positions[j] = joint_position(j);
   }
-  return observation_;
 }
 
 }  // namespace morphodev::ode

@@ -15,16 +15,6 @@
 
 namespace morphodev::ode {
 
-/// Velocity and penetration bounds beyond which a state counts as blown up.
-struct SanityLimits {
-  /// Largest plausible linear speed of a body, m/s.
-  double max_linear_speed = 50.0;
-  /// Largest plausible angular speed of a body, rad/s.
-  double max_angular_speed = 500.0;
-  /// Deepest plausible penetration of the ground, m.
-  double max_penetration = 0.05;
-};
-
 /// A Simulation on ODE. Owns its world, spaces and joint groups; not thread-safe, but any
 /// number of them may run on different threads at once.
 class OdeSimulation final : public Simulation {
@@ -37,14 +27,14 @@ class OdeSimulation final : public Simulation {
   OdeSimulation(const OdeSimulation&) = delete;
   OdeSimulation& operator=(const OdeSimulation&) = delete;
 
-  /// Sets the servo targets; a non-finite target marks the state insane.
-  void set_targets(const std::vector<double>& targets) override;
-  /// One physics step: servos, collision, QuickStep, sanity check. Does nothing once insane.
-  void step() override;
-  /// The state after the last step, computed lazily once per step.
-  const Observation& observe() override;
-
  private:
+  /// Stores the servo targets.
+  void do_set_targets(const std::vector<double>& targets) override;
+  /// One physics step: servos, collision, QuickStep.
+  bool do_step() override;
+  /// Every robot body's state, rebuilt from its group's ODE body.
+  void do_observe(Observation& observation) override;
+
   struct Servo {
     dJointID joint = nullptr;
     size_t index = 0;  // robot joint
@@ -68,7 +58,6 @@ class OdeSimulation final : public Simulation {
   void build_bodies();
   void build_joints();
   void collide();
-  void check_sanity();
   static void near_ground(void* data, dGeomID a, dGeomID b);
   static void near_self(void* data, dGeomID a, dGeomID b);
   void add_contacts(dGeomID a, dGeomID b);
@@ -79,7 +68,6 @@ class OdeSimulation final : public Simulation {
   RobotInstance robot_;
   PhysicsSettings settings_;
   OdeParameters parameters_;
-  SanityLimits limits_;
   BodyGroups groups_;
 
   dWorldID world_ = nullptr;
@@ -91,7 +79,6 @@ class OdeSimulation final : public Simulation {
   dJointGroupID contact_group_ = nullptr;
   std::vector<dBodyID> ode_bodies_;    // one per group
   std::vector<dJointID> ode_joints_;   // one per robot joint, null when merged
-  std::vector<dGeomID> ground_geoms_;  // geoms that touch the ground
   std::vector<GeomInfo> geom_info_;    // indexed by the geom's data pointer
   std::vector<Servo> servos_;          // one per controlled joint, in controller order
   std::vector<Servo> held_;            // one per held joint, target 0
@@ -101,10 +88,6 @@ class OdeSimulation final : public Simulation {
   dSurfaceParameters surface_{};
 
   std::uint32_t random_state_ = 0;
-  std::int64_t steps_ = 0;
-  Observation observation_;
-  bool observation_stale_ = true;
-  bool sane_ = true;
 };
 
 }  // namespace morphodev::ode
