@@ -34,9 +34,4 @@ endfunction()
 
 morphodev_add_physics_conformance(physics.ode morphodev_plugin_physics_ode)
 morphodev_add_physics_conformance(physics.simbody morphodev_plugin_physics_simbody)
-# physics.mujoco does not implement the scene robot's features yet (held joints, cylinders, own
-# inertia, cyclic joints, self-collision) and refuses such robots: it runs the suite on the first
-# quadruped, without the cases of those features.
-morphodev_add_physics_conformance(physics.mujoco morphodev_plugin_physics_mujoco
-  ROBOT "${PROJECT_SOURCE_DIR}/experiments/robots/quadruped_8dof_v0.json"
-  SPEC "~[study]~[inertia]~[cyclic]~[held]~[self_collision]")
+morphodev_add_physics_conformance(physics.mujoco morphodev_plugin_physics_mujoco)

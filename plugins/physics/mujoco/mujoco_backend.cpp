@@ -25,9 +25,8 @@ class MujocoBackend final : public PhysicsBackend {
   /// Fresh data with the robot at its start pose, on the robot's compiled model.
   std::unique_ptr<Simulation> create(const RobotInstance& robot,
                                      const PhysicsSettings& settings) const override {
-    return std::make_unique<MujocoSimulation>(robot, settings,
-                                              models_.get(robot_mjcf(robot, settings, parameters_)),
-                                              parameters_.servo_velocity_gain);
+    return std::make_unique<MujocoSimulation>(
+        robot, settings, models_.get(robot_mjcf(robot, settings, parameters_)), parameters_);
   }
 
  private:
@@ -37,6 +36,7 @@ class MujocoBackend final : public PhysicsBackend {
 
 }  // namespace morphodev::mujoco
 
-MORPHODEV_REGISTER_PLUGIN(morphodev::mujoco::MujocoBackend, "physics.mujoco", "1.0.0",
-                          morphodev::mujoco::kParametersSchema,
-                          "MuJoCo 2.2: boxes, hinge/slide servos, soft ground contact")
+MORPHODEV_REGISTER_PLUGIN(
+    morphodev::mujoco::MujocoBackend, "physics.mujoco", "1.0.0",
+    morphodev::mujoco::kParametersSchema,
+    "MuJoCo 2.2: boxes and cylinders, hinge/slide servos, held joints, soft contact")

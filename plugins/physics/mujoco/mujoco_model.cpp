@@ -1,5 +1,6 @@
 #include "mujoco_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace morphodev::mujoco {
@@ -63,14 +65,6 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
     const bool positive = body.mass > 0.0 && std::isfinite(body.mass) && body.size[0] > 0.0 &&
                           body.size[1] > 0.0 && body.size[2] > 0.0;
     if (!positive) refuse("body '" + body.name + "': mass and every size must be > 0");
-    // Not implemented here yet: refused rather than simulated as a different robot.
-    if (body.shape != BodyShape::kBox) refuse("body '" + body.name + "': only box shapes are supported");
-    if (body.inertia) refuse("body '" + body.name + "': a robot file's own inertia is not supported");
-  }
-  if (robot.self_collision) refuse("robot '" + robot.name + "': self_collision is not supported");
-  for (const JointInstance& joint : robot.joints) {
-    if (joint.held) refuse("joint '" + joint.name + "': held joints are not supported");
-    if (joint.cyclic) refuse("joint '" + joint.name + "': cyclic joints are not supported");
   }
   std::vector<int> held_by(n, -1);  // the joint whose child the body is
   std::vector<std::vector<size_t>> children(n);
@@ -86,28 +80,30 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
     held_by[static_cast<size_t>(joint.child)] = static_cast<int>(j);
     children[static_cast<size_t>(joint.parent)].push_back(static_cast<size_t>(joint.child));
   }
-  const bool self = p.self_collision;
+  const bool self = robot.self_collision;
+  size_t ground = 0;
+  for (const BodyInstance& body : robot.bodies) ground += body.collides_with_ground ? 1 : 0;
   // Buffers sized for the robot (MuJoCo 2.2 allocates them up front, some quadratic in njmax):
-  // 4 contacts per box and ground, or per pair of boxes, and 4 pyramid rows per contact.
-  const size_t contacts = 4 * n * (self ? n : 1);
+  // 4 contacts per ground-colliding body, 8 more per body with self-collision, 4 pyramid rows
+  // per contact.
+  const size_t contacts = 4 * ground + (self ? 8 * n : 0);
   std::ostringstream xml;
+  std::ostringstream custom;  // each body's principal moments (see compile_mjcf)
   xml.precision(17);
-  xml << "<mujoco model=\""
-      << "robot"
-      << "\">\n<compiler angle=\"radian\"/>\n"
+  xml << "<mujoco model=\"robot\">\n<compiler angle=\"radian\" balanceinertia=\"true\"/>\n"
       << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 2 * robot.joints.size()
       << "\"/>\n"
       << "<option timestep=" << Attr(settings.step).str()
       << " gravity=" << Attr(0.0, 0.0, settings.gravity).str() << " cone=\"" << p.cone
       << "\" iterations=\"" << p.solver_iterations << "\" noslip_iterations=\""
-      << p.noslip_iterations << "\"/>\n"
+      << p.noslip_iterations << "\"><flag filterparent=\"disable\"/></option>\n"
       << "<default><geom friction=" << Attr(p.friction, 0.005, 0.0001).str()
       << " solref=" << Attr(p.contact_timeconst, p.contact_dampratio).str()
       << "/><joint solreflimit=" << Attr(p.limit_timeconst, 1.0).str()
       << " solimplimit=\"0.99 0.999 0.001\"/></default>\n<worldbody>\n"
       << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"2\"/>\n";
-  // Collision bits: the plane (1) meets ground-colliding boxes (2); with self-collision every
-  // robot box (2 or 4) also meets every other (affinity 6).
+  // Collision bits: the plane (1) meets ground-colliding geoms (2); with self-collision every
+  // robot geom (2 or 4) also meets every other (affinity 6), but for the excluded pairs.
   size_t emitted = 0;
   const std::function<void(size_t, const Eigen::Vector3d&, const Eigen::Quaterniond&)> emit =
       [&](size_t b, const Eigen::Vector3d& parent_p, const Eigen::Quaterniond& parent_q) {
@@ -125,25 +121,40 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
         } else if (!robot.joints[static_cast<size_t>(j)].locked) {
           const JointInstance& joint = robot.joints[static_cast<size_t>(j)];
           const bool hinge = joint.type == JointType::kRevolute;
-          const bool limited = hinge ? joint.lower > -kPi || joint.upper < kPi
-                                     : std::isfinite(joint.lower) || std::isfinite(joint.upper);
+          const bool limited =
+              !joint.cyclic && (hinge ? joint.lower > -kPi || joint.upper < kPi
+                                      : std::isfinite(joint.lower) || std::isfinite(joint.upper));
           xml << "<joint name=\"j" << j << "\" type=\"" << (hinge ? "hinge" : "slide")
               << "\" pos=" << xyz(inverse * (vec(joint.anchor) - pos))
-              << " axis=" << xyz(inverse * vec(joint.axis).normalized());
+              << " axis=" << xyz(inverse * vec(joint.axis).normalized()) << " limited=\""
+              << (limited ? "true" : "false") << "\"";
           if (limited) {
-            xml << " limited=\"true\" range="
+            xml << " range="
                 << Attr(std::max(joint.lower, -1e10), std::min(joint.upper, 1e10)).str();
           }
+          // A held joint's servo is explicit, k_v (v* - v); the armature h k_v on its degree of
+          // freedom makes that step the implicit one, also for the contact solver.
+          const double kv = hinge ? p.servo_velocity_gain : p.servo_velocity_gain_linear;
+          if (joint.held) xml << " armature=" << Attr(settings.step * kv).str();
           xml << "/>\n";
         }
-        const bool ground = body.collides_with_ground;
-        xml << "<geom type=\"box\" size="
-            << Attr(body.size[0] / 2, body.size[1] / 2, body.size[2] / 2).str()
-            << " mass=" << Attr(body.mass).str() << " contype=\""
-            << (ground ? 2
-                : self ? 4
-                       : 0)
-            << "\" conaffinity=\"" << (self ? 6 : 0) << "\"/>\n";
+        // The inertia about the centre of mass in its principal frame.
+        const InertiaTensor t = body_inertia(body);
+        Eigen::Matrix3d tensor;
+        tensor << t[0], t[3], t[4], t[3], t[1], t[5], t[4], t[5], t[2];
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(tensor);
+        Eigen::Matrix3d axes = principal.eigenvectors();
+        if (axes.determinant() < 0) axes.col(0) *= -1.0;
+        const Eigen::Vector3d moments = principal.eigenvalues();
+        xml << "<inertial pos=\"0 0 0\" quat=" << wxyz(Eigen::Quaterniond(axes))
+            << " mass=" << Attr(body.mass).str() << " diaginertia=" << xyz(moments) << "/>\n";
+        custom << "<numeric name=\"" << body_name(b) << "\" data=" << xyz(moments) << "/>\n";
+        const bool cylinder = body.shape == BodyShape::kCylinder;
+        const int type = body.collides_with_ground ? 2 : self ? 4 : 0;
+        const Vec3& e = body.size;
+        xml << "<geom type=\"" << (cylinder ? "cylinder" : "box") << "\" size="
+            << (cylinder ? Attr(e[0] / 2, e[2] / 2) : Attr(e[0] / 2, e[1] / 2, e[2] / 2)).str()
+            << " contype=\"" << type << "\" conaffinity=\"" << (self ? 6 : 0) << "\"/>\n";
         for (size_t c : children[b]) emit(c, pos, q);
         xml << "</body>\n";
       };
@@ -156,7 +167,12 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
       refuse("controlled joint index " + std::to_string(c.joint) + " is not a joint");
     }
   }
-  xml << "</worldbody>\n</mujoco>\n";
+  xml << "</worldbody>\n<contact>\n";
+  for (const auto& [a, b] : robot.collision_exclusions) {
+    xml << "<exclude body1=\"" << body_name(static_cast<size_t>(a)) << "\" body2=\""
+        << body_name(static_cast<size_t>(b)) << "\"/>\n";
+  }
+  xml << "</contact>\n<custom>\n" << custom.str() << "</custom>\n</mujoco>\n";
   return xml.str();
 }
 
@@ -172,6 +188,17 @@ ModelPointer compile_mjcf(const std::string& xml) {
   ModelPointer model(mj_loadXML(file, vfs.get(), error, sizeof error));
   mj_deleteVFS(vfs.get());
   if (!model) refuse(std::string("MuJoCo cannot compile the robot: ") + error);
+  // The compiler balances moments that break A + B >= C (the scene's torso does); restore the
+  // robot's own moments from the numeric fields named after the bodies, then the derived
+  // constants.
+  for (int k = 0; k < model->nnumeric; ++k) {
+    const int body = mj_name2id(model.get(), mjOBJ_BODY, model->names + model->name_numericadr[k]);
+    if (body < 0 || model->numeric_size[k] != 3) continue;
+    std::copy_n(model->numeric_data + model->numeric_adr[k], 3, model->body_inertia + 3 * body);
+  }
+  mjData* data = mj_makeData(model.get());
+  mj_setConst(model.get(), data);
+  mj_deleteData(data);
   return model;
 }
 

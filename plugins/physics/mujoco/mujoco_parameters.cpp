@@ -11,7 +11,9 @@ const char* const kParametersSchema = R"json({
     "friction": {"type": "number", "minimum": 0, "default": 1.0,
       "description": "Coulomb friction coefficient robot/ground"},
     "servo_velocity_gain": {"type": "number", "exclusiveMinimum": 0, "default": 10.0,
-      "description": "k_v in N m s/rad (N s/m for sliders) of the velocity servo: force = clamp(k (target speed - speed) + load, +-max_effort), k = k_v I / (I + h k_v) for joint inertia I and step h"},
+      "description": "k_v in N m s/rad of the revolute joints' velocity servo: force = clamp(k (target speed - speed) + load, +-max_effort), k = k_v I / (I + h k_v) for joint inertia I and step h"},
+    "servo_velocity_gain_linear": {"type": "number", "exclusiveMinimum": 0, "default": 1e4,
+      "description": "k_v in N s/m of the prismatic joints' velocity servo; a held joint carrying F sags F / (k_v gain)"},
     "contact_timeconst": {"type": "number", "minimum": 0.002, "maximum": 1, "default": 0.02,
       "description": "contact softness time constant in s (MuJoCo solref[0]); at least twice the physics step"},
     "contact_dampratio": {"type": "number", "exclusiveMinimum": 0, "maximum": 10, "default": 1.0,
@@ -23,9 +25,7 @@ const char* const kParametersSchema = R"json({
     "solver_iterations": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 100,
       "description": "most Newton solver iterations per step (it stops earlier at tolerance 1e-8)"},
     "noslip_iterations": {"type": "integer", "minimum": 0, "maximum": 100, "default": 0,
-      "description": "iterations of the no-slip post-solver that removes contact creep (0: off)"},
-    "self_collision": {"type": "boolean", "default": false,
-      "description": "also collide robot bodies that no joint connects"}
+      "description": "iterations of the no-slip post-solver that removes contact creep (0: off)"}
   }
 })json";
 
@@ -33,13 +33,13 @@ MujocoParameters read_parameters(const nlohmann::json& resolved) {
   MujocoParameters p;
   p.friction = resolved.at("friction").get<double>();
   p.servo_velocity_gain = resolved.at("servo_velocity_gain").get<double>();
+  p.servo_velocity_gain_linear = resolved.at("servo_velocity_gain_linear").get<double>();
   p.contact_timeconst = resolved.at("contact_timeconst").get<double>();
   p.contact_dampratio = resolved.at("contact_dampratio").get<double>();
   p.limit_timeconst = resolved.at("limit_timeconst").get<double>();
   p.cone = resolved.at("cone").get<std::string>();
   p.solver_iterations = resolved.at("solver_iterations").get<int>();
   p.noslip_iterations = resolved.at("noslip_iterations").get<int>();
-  p.self_collision = resolved.at("self_collision").get<bool>();
   return p;
 }
 

@@ -17,8 +17,10 @@ extern const char* const kParametersSchema;
 struct MujocoParameters {
   /// Coulomb friction coefficient robot/ground.
   double friction;
-  /// Servo velocity gain k_v (N m s/rad or N s/m).
+  /// Servo velocity gain k_v of revolute joints, N m s/rad.
   double servo_velocity_gain;
+  /// Servo velocity gain k_v of prismatic joints, N s/m.
+  double servo_velocity_gain_linear;
   /// Time constant of contact softness (MuJoCo solref), s.
   double contact_timeconst;
   /// Damping ratio of contact softness (MuJoCo solref).
@@ -31,8 +33,6 @@ struct MujocoParameters {
   int solver_iterations;
   /// Iterations of MuJoCo's no-slip post-solver (0: off).
   int noslip_iterations;
-  /// Also collide robot bodies that no joint connects.
-  bool self_collision;
 };
 
 /// Reads parameters that PluginRegistry::resolve_parameters validated and completed.

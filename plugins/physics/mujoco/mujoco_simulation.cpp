@@ -1,15 +1,20 @@
 #include "mujoco_simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
 namespace morphodev::mujoco {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
 MujocoSimulation::MujocoSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
-                                   std::shared_ptr<const mjModel> model, double servo_velocity_gain)
+                                   std::shared_ptr<const mjModel> model,
+                                   const MujocoParameters& parameters)
     : Simulation(robot, settings),
-      velocity_gain_(servo_velocity_gain),
       step_(settings.step),
       model_(std::move(model)),
       data_(mj_makeData(model_.get())) {
@@ -26,22 +31,36 @@ MujocoSimulation::MujocoSimulation(const RobotInstance& robot, const PhysicsSett
     const int id = mj_name2id(model_.get(), mjOBJ_JOINT, ("j" + std::to_string(j)).c_str());
     joint_qpos_.push_back(id < 0 ? -1 : model_->jnt_qposadr[id]);
   }
-  for (const TargetRange& c : robot.controlled) {
-    const JointInstance& joint = robot.joints[static_cast<size_t>(c.joint)];
+  const auto make_servo = [&](size_t j) {
+    const JointInstance& joint = robot.joints[j];
+    const bool hinge = joint.type == JointType::kRevolute;
     Servo servo;
-    const std::string name = "j" + std::to_string(c.joint);
-    if (const int id = mj_name2id(model_.get(), mjOBJ_JOINT, name.c_str()); id >= 0) {
+    if (const int id = mj_name2id(model_.get(), mjOBJ_JOINT, ("j" + std::to_string(j)).c_str());
+        id >= 0) {
       servo.qpos = model_->jnt_qposadr[id];
       servo.dof = model_->jnt_dofadr[id];
     }
+    servo.cyclic = joint.cyclic && hinge;
+    servo.velocity_gain =
+        hinge ? parameters.servo_velocity_gain : parameters.servo_velocity_gain_linear;
     servo.gain = joint.servo.gain;
     servo.max_speed = joint.servo.max_speed;
     servo.max_effort = joint.servo.max_effort;
-    servos_.push_back(servo);
+    return servo;
+  };
+  for (const TargetRange& c : robot.controlled) servos_.push_back(make_servo(size_t(c.joint)));
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
+    if (robot.joints[j].held && !robot.joints[j].locked) held_.push_back(make_servo(j));
   }
   unit_.assign(static_cast<size_t>(model_->nv), 0.0);
   mj_step1(model_.get(), data_);
   start();
+}
+
+double MujocoSimulation::speed_for(const Servo& s) const {
+  double error = s.target - data_->qpos[s.qpos];
+  if (s.cyclic) error -= 2.0 * kPi * std::floor((error + kPi) / (2.0 * kPi));  // shorter way
+  return std::clamp(s.gain * error, -s.max_speed, s.max_speed);
 }
 
 MujocoSimulation::~MujocoSimulation() {
@@ -59,15 +78,22 @@ bool MujocoSimulation::do_step() {
   // written explicitly, which closes at most the whole speed error within one step h.
   for (const Servo& s : servos_) {
     if (s.dof < 0) continue;
-    const double target_speed =
-        std::clamp(s.gain * (s.target - data_->qpos[s.qpos]), -s.max_speed, s.max_speed);
+    const double target_speed = speed_for(s);
     // Effective inertia of the joint with every other coordinate free: 1 / (M^-1)_jj.
     std::fill(unit_.begin(), unit_.end(), 0.0);
     unit_[static_cast<size_t>(s.dof)] = 1.0;
     mj_solveM(model_.get(), data_, unit_.data(), unit_.data(), 1);
     const double inertia = 1.0 / unit_[static_cast<size_t>(s.dof)];
-    const double k = velocity_gain_ * inertia / (inertia + step_ * velocity_gain_);
+    const double k = s.velocity_gain * inertia / (inertia + step_ * s.velocity_gain);
     const double force = k * (target_speed - data_->qvel[s.dof]) + data_->qfrc_bias[s.dof];
+    data_->qfrc_applied[s.dof] = std::clamp(force, -s.max_effort, s.max_effort);
+  }
+  // A held joint's servo: k_v (v* - v), with the armature h k_v the model gives its degree of
+  // freedom (so the step is the implicit one). Like ODE's motor and Simbody's servo it carries
+  // the joint's whole load F, with a sag of F / (k_v gain).
+  for (const Servo& s : held_) {
+    if (s.dof < 0) continue;
+    const double force = s.velocity_gain * (speed_for(s) - data_->qvel[s.dof]);
     data_->qfrc_applied[s.dof] = std::clamp(force, -s.max_effort, s.max_effort);
   }
   mj_step2(model_.get(), data_);

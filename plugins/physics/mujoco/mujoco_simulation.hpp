@@ -11,6 +11,7 @@
 #include "morphodev/physics.hpp"
 #include "morphodev/robot_instance.hpp"
 #include "mujoco_model.hpp"
+#include "mujoco_parameters.hpp"
 
 namespace morphodev::mujoco {
 
@@ -20,7 +21,7 @@ class MujocoSimulation final : public Simulation {
  public:
   /// Simulates `robot` from its start pose on `model`, compiled from robot_mjcf(robot, ...).
   MujocoSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
-                   std::shared_ptr<const mjModel> model, double servo_velocity_gain);
+                   std::shared_ptr<const mjModel> model, const MujocoParameters& parameters);
   ~MujocoSimulation() override;
   MujocoSimulation(const MujocoSimulation&) = delete;
   MujocoSimulation& operator=(const MujocoSimulation&) = delete;
@@ -29,6 +30,8 @@ class MujocoSimulation final : public Simulation {
   struct Servo {
     int qpos = 0;
     int dof = -1;  // -1: locked
+    bool cyclic = false;
+    double velocity_gain = 0.0;  // k_v
     double gain = 0.0;
     double max_speed = 0.0;
     double max_effort = 0.0;
@@ -42,14 +45,17 @@ class MujocoSimulation final : public Simulation {
   bool do_step() override;
   /// Every body's pose and velocity, every joint's position.
   void do_observe(Observation& observation) override;
+  /// The servo law's target speed: gain times the error (the shorter way for cyclic joints),
+  /// capped at max_speed.
+  double speed_for(const Servo& servo) const;
 
-  double velocity_gain_;
   double step_;
   std::shared_ptr<const mjModel> model_;
   mjData* data_ = nullptr;
   std::vector<int> body_ids_;    // MuJoCo body id per robot body
   std::vector<int> joint_qpos_;  // qpos address per robot joint, -1 when locked
   std::vector<Servo> servos_;    // one per controlled joint, in controller order
+  std::vector<Servo> held_;      // one per held joint, target 0
   std::vector<mjtNum> unit_;     // scratch vector of nv
 };
 

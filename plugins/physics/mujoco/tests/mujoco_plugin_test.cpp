@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "mujoco_model.hpp"
 #include "mujoco_parameters.hpp"
@@ -29,8 +31,7 @@ std::unique_ptr<mujoco::MujocoSimulation> simulate(const RobotInstance& robot,
                                                    const mujoco::MujocoParameters& p = defaults()) {
   std::shared_ptr<const mjModel> model =
       mujoco::compile_mjcf(mujoco::robot_mjcf(robot, PhysicsSettings{}, p));
-  return std::make_unique<mujoco::MujocoSimulation>(robot, PhysicsSettings{}, model,
-                                                    p.servo_velocity_gain);
+  return std::make_unique<mujoco::MujocoSimulation>(robot, PhysicsSettings{}, model, p);
 }
 
 }  // namespace
@@ -93,18 +94,35 @@ TEST_CASE("mujoco simulation: robots that cannot be built are refused", "[mujoco
   CHECK_THROWS_AS(simulate(conformance::quadruped(0.0))->set_targets({1.0}), std::invalid_argument);
 }
 
-TEST_CASE("mujoco simulation: self_collision makes unjoined robot bodies collide", "[mujoco]") {
+TEST_CASE("mujoco simulation: self_collision makes robot bodies collide but excluded pairs",
+          "[mujoco]") {
   RobotInstance stack = conformance::sliding_box({0, 0, 0});
   stack.bodies.push_back(conformance::box("top", {0.2, 0.2, 0.1}, 1.0, {0.0, 0.0, 0.35}));
-  const auto top_height = [&](bool self_collision) {
-    mujoco::MujocoParameters p = defaults();
-    p.self_collision = self_collision;
-    const auto sim = simulate(stack, p);
+  stack.bodies[1].collides_with_ground = false;
+  const auto top_height = [&](bool self_collision, bool excluded = false) {
+    stack.self_collision = self_collision;
+    stack.collision_exclusions.clear();
+    if (excluded) stack.collision_exclusions.push_back({0, 1});
+    const auto sim = simulate(stack);
     for (int i = 0; i < 300; ++i) sim->step();
     return sim->observe().bodies[1].pose.position[2];
   };
   CHECK(top_height(true) == Approx(0.15).margin(0.005));
-  CHECK(top_height(false) == Approx(0.05).margin(0.005));
+  CHECK(top_height(true, true) < 0.0);  // falls through the box and the ground
+  CHECK(top_height(false) < 0.0);
+}
+
+TEST_CASE("mujoco model: a body keeps its own inertia, even one MuJoCo's compiler would balance",
+          "[mujoco]") {
+  RobotInstance robot = conformance::sliding_box({0, 0, 0});
+  robot.bodies[0].inertia = InertiaTensor{5e-4, 1e-3, 1.5e-2, 0.0, 0.0, 0.0};  // A + B < C
+  const mujoco::ModelPointer model =
+      mujoco::compile_mjcf(mujoco::robot_mjcf(robot, PhysicsSettings{}, defaults()));
+  std::vector<double> moments(model->body_inertia + 3, model->body_inertia + 6);
+  std::sort(moments.begin(), moments.end());
+  CHECK(moments[0] == Approx(5e-4));
+  CHECK(moments[1] == Approx(1e-3));
+  CHECK(moments[2] == Approx(1.5e-2));
 }
 
 TEST_CASE("mujoco model cache: one compiled model per robot text, shared", "[mujoco]") {
