@@ -1,21 +1,21 @@
 /// @file
 /// `morphodev bench physics [--backend NAME] [--threads N] [--evaluations N] [--json]`:
-/// evaluations per second of the study's 3 s quadruped evaluation through the engine (the
-/// core's Evaluator and a physics plugin) with one thread and with all threads, against the bare
-/// ODE loop (morphodev_bench_ode_bare, beside this program) driving the same robot with the same
-/// targets and step count. Prints the ratio engine/bare and the thread scaling.
+/// evaluations per second of the study's quadruped evaluation through the engine (the core's
+/// Evaluator and a physics plugin) with one thread and with all threads, against the backend's
+/// bare reference loop (the optional ReferenceLoop interface of the plugin) driving the same
+/// robot with the same targets and step count. Prints the ratio engine/bare and the thread
+/// scaling.
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -27,16 +27,14 @@
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/evaluator.hpp"
-#include "morphodev/io/number_text.hpp"
 #include "morphodev/neat/genome.hpp"
 #include "morphodev/neat/innovation_database.hpp"
 #include "morphodev/neat/rng.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "morphodev/reference_loop.hpp"
 
 namespace morphodev::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct BenchPhysicsOptions {
   std::string backend;  // empty: the experiment's
@@ -72,89 +70,25 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Throughput measure_engine(const Evaluator& evaluator, const PhysicsBackend& physics,
-                          const neat::Genome& genome, const RobotInstance& robot, int evaluations,
-                          int threads) {
+/// Times `evaluate` (one evaluation, returns body 0's final x) `evaluations` times on one
+/// thread, then spread over `threads`.
+template <typename Evaluate>
+Throughput measure(int evaluations, int threads, const Evaluate& evaluate) {
   Throughput t;
-  evaluator.evaluate_with(physics, genome, robot);  // warm-up
+  evaluate();  // warm-up
   const std::clock_t cpu0 = std::clock();
   const auto start = std::chrono::steady_clock::now();
-  for (int e = 0; e < evaluations; ++e) evaluator.evaluate_with(physics, genome, robot);
+  for (int e = 0; e < evaluations; ++e) t.final_x = evaluate();
   t.one_thread = evaluations / seconds_since(start);
   t.cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / evaluations;
   tbb::task_arena arena(threads);
   const std::clock_t parallel_cpu0 = std::clock();
   const auto parallel_start = std::chrono::steady_clock::now();
-  arena.execute([&] {
-    tbb::parallel_for(0, evaluations,
-                      [&](int) { evaluator.evaluate_with(physics, genome, robot); });
-  });
+  arena.execute([&] { tbb::parallel_for(0, evaluations, [&](int) { evaluate(); }); });
   t.all_threads = evaluations / seconds_since(parallel_start);
   t.parallel_cpu_ms =
       1000.0 * static_cast<double>(std::clock() - parallel_cpu0) / CLOCKS_PER_SEC / evaluations;
   return t;
-}
-
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-fs::path bare_program() {
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  return (error ? fs::path(".") : self.parent_path()) / "morphodev_bench_ode_bare";
-}
-
-/// Runs the bare loop; returns false (with a note on stderr) when it is missing or fails.
-bool measure_bare(const ExperimentConfig& config, const MorphologyParameters& morphology,
-                  nlohmann::json params, const Recorder& recorded, int steps_per_control,
-                  int evaluations, int threads, Throughput& out) {
-  const fs::path program = bare_program();
-  if (!fs::exists(program)) {
-    std::cerr << "morphodev: " << program.string()
-              << " not found (build target morphodev_bench_ode_bare); bare loop skipped\n";
-    return false;
-  }
-  const fs::path targets_file =
-      fs::temp_directory_path() / ("morphodev-bench-targets-" + std::to_string(getpid()) + ".txt");
-  {
-    std::ofstream out_file(targets_file);
-    out_file.precision(17);
-    for (const auto& row : recorded.targets) {
-      for (double v : row) out_file << v << ' ';
-      out_file << '\n';
-    }
-  }
-  const int warmup_steps = static_cast<int>(
-      std::lround(config.evaluation.warmup / config.evaluation.physics_step));
-  const std::string command = quoted(program.string()) + " " + quoted(config.robot_file.string()) +
-                              " " + quoted(nlohmann::json(morphology).dump()) + " " +
-                              quoted(params.dump()) + " " + quoted(targets_file.string()) + " " +
-                              format_double(config.evaluation.physics_step) + " " +
-                              std::to_string(warmup_steps) + " " +
-                              std::to_string(steps_per_control) + " " +
-                              std::to_string(evaluations) + " " + std::to_string(threads);
-  std::string text;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
-    const int status = pclose(pipe);
-    fs::remove(targets_file);
-    if (status != 0) {
-      std::cerr << "morphodev: the bare loop failed (" << program.string() << ")\n";
-      return false;
-    }
-  }
-  const nlohmann::json result = nlohmann::json::parse(text, nullptr, false);
-  if (result.is_discarded() || !result.is_object()) return false;
-  out.one_thread = result.value("one_thread_evaluations_per_second", 0.0);
-  out.all_threads = result.value("all_threads_evaluations_per_second", 0.0);
-  out.cpu_ms = result.value("cpu_ms_per_evaluation", 0.0);
-  out.parallel_cpu_ms = result.value("parallel_cpu_ms_per_evaluation", 0.0);
-  out.final_x = result.value("final_x", 0.0);
-  return true;
 }
 
 int bench_physics(const BenchPhysicsOptions& options) {
@@ -190,15 +124,30 @@ int bench_physics(const BenchPhysicsOptions& options) {
   const int steps_per_control = static_cast<int>(
       std::lround(config.controller.control_period / config.evaluation.physics_step));
 
-  const Throughput engine =
-      measure_engine(evaluator, evaluator.physics(), genome, robot, options.evaluations, threads);
+  const Throughput engine = measure(options.evaluations, threads, [&] {
+    evaluator.evaluate_with(evaluator.physics(), genome, robot);
+    return 0.0;
+  });
+  const auto* reference = dynamic_cast<const ReferenceLoop*>(&evaluator.physics());
+  if (options.bare && reference == nullptr) {
+    std::cerr << "morphodev: " << config.physics.plugin
+              << " offers no reference loop; bare loop skipped\n";
+  }
+  if (options.bare && reference != nullptr && !probe.sane) {
+    std::cerr << "morphodev: the probe evaluation blew up; bare loop skipped\n";
+  }
+  const bool have_bare = options.bare && reference != nullptr && probe.sane;
   Throughput bare;
-  const bool have_bare =
-      options.bare && probe.sane &&
-      measure_bare(
-          config, morphology,
-          config.physics.plugin == "physics.ode" ? config.physics.params : nlohmann::json::object(),
-          recorder, steps_per_control, options.evaluations, threads, bare);
+  if (have_bare) {
+    ReferenceRun run;
+    run.settings.step = config.evaluation.physics_step;
+    run.warmup_steps =
+        static_cast<int>(std::lround(config.evaluation.warmup / config.evaluation.physics_step));
+    run.steps_per_control = steps_per_control;
+    run.targets = recorder.targets;
+    bare = measure(options.evaluations, threads,
+                   [&] { return reference->run_reference(robot, run)[0]; });
+  }
   const PluginInfo* info = plugins.find(config.physics.plugin);
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) < 1) load[0] = -1;
@@ -219,7 +168,8 @@ int bench_physics(const BenchPhysicsOptions& options) {
                           {"parallel_cpu_ms_per_evaluation", engine.parallel_cpu_ms},
                           {"scaling", engine.all_threads / engine.one_thread}}}};
   if (have_bare) {
-    report["bare"] = {{"one_thread", bare.one_thread},
+    report["bare"] = {{"name", reference->reference_name()},
+                      {"one_thread", bare.one_thread},
                       {"all_threads", bare.all_threads},
                       {"cpu_ms_per_evaluation", bare.cpu_ms},
                       {"parallel_cpu_ms_per_evaluation", bare.parallel_cpu_ms},
@@ -245,13 +195,13 @@ int bench_physics(const BenchPhysicsOptions& options) {
               engine.all_threads, engine.all_threads / engine.one_thread, engine.cpu_ms,
               engine.parallel_cpu_ms);
   if (have_bare) {
-    std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f %13.2f\n", "bare ODE loop", bare.one_thread,
+    std::printf("%-14s %14.1f %14.1f %8.2fx %12.2f %13.2f\n", "bare loop", bare.one_thread,
                 bare.all_threads, bare.all_threads / bare.one_thread, bare.cpu_ms,
                 bare.parallel_cpu_ms);
     std::printf("%-14s %14.3f %14.3f %9s %12.3f\n", "engine/bare",
                 engine.one_thread / bare.one_thread, engine.all_threads / bare.all_threads, "",
                 bare.cpu_ms / engine.cpu_ms);
-    std::printf("bare loop reproduces the engine's trajectory: %s\n",
+    std::printf("%s reproduces the engine's trajectory: %s\n", reference->reference_name().c_str(),
                 bare.final_x == recorder.final_x ? "yes (bit-identical final position)" : "no");
   }
   std::printf(
@@ -267,7 +217,7 @@ int bench_physics(const BenchPhysicsOptions& options) {
 void add_bench_physics_command(CLI::App& bench, Action& action) {
   auto options = std::make_shared<BenchPhysicsOptions>();
   CLI::App* command = bench.add_subcommand(
-      "physics", "Evaluations per second of the quadruped per physics backend vs a bare ODE loop");
+      "physics", "Evaluations per second of the quadruped per physics backend vs its bare loop");
   command->add_option("--backend", options->backend,
                       "Physics plugin to measure (default: the experiment's)");
   command->add_option("--params", options->params,
@@ -284,7 +234,7 @@ void add_bench_physics_command(CLI::App& bench, Action& action) {
   command->add_option("--seed", options->seed, "Seed of the fixed random controller genome")
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print one JSON object");
-  command->add_flag("!--no-bare", options->bare, "Skip the bare ODE loop");
+  command->add_flag("!--no-bare", options->bare, "Skip the backend's bare reference loop");
   command->callback([options, &action] { action = [options] { return bench_physics(*options); }; });
 }
 

@@ -13,6 +13,8 @@ target_compile_options(test_physics_conformance PRIVATE ${MORPHODEV_WARNINGS})
 target_compile_definitions(test_physics_conformance PRIVATE
   MORPHODEV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MORPHODEV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The optional reference-loop interface (a bare loop, for `morphodev bench physics`).
+target_sources(test_physics_conformance PRIVATE reference_loop_test.cpp)
 
 # morphodev_add_physics_conformance(<plugin name> <plugin target> [ROBOT file] [SPEC tags]):
 # runs the suite on one plugin, optionally on another quadruped file and a subset of the cases.

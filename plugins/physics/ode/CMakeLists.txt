@@ -20,9 +20,6 @@ morphodev_add_plugin(morphodev_plugin_physics_ode
   SOURCES src/ode_backend.cpp
   LIBRARIES morphodev_physics_ode_impl)
 
-# The bare ODE reference loop of `morphodev bench physics` (the speed limit).
-add_subdirectory(bench)
-
 if(MORPHODEV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -4,14 +4,17 @@
 #include <memory>
 
 #include "morphodev/plugin.hpp"
+#include "morphodev/reference_loop.hpp"
+#include "ode_bare_loop.hpp"
 #include "ode_parameters.hpp"
 #include "ode_runtime.hpp"
 #include "ode_simulation.hpp"
 
 namespace morphodev::ode {
 
-/// The ODE physics backend. Immutable after construction, so create() is thread-safe.
-class OdeBackend final : public PhysicsBackend {
+/// The ODE physics backend, with its bare reference loop. Immutable after construction, so
+/// create() and run_reference() are thread-safe.
+class OdeBackend final : public PhysicsBackend, public ReferenceLoop {
  public:
   /// Takes the validated parameters (missing keys keep their defaults).
   explicit OdeBackend(const nlohmann::json& params) : parameters_(parse_parameters(params)) {
@@ -22,6 +25,15 @@ class OdeBackend final : public PhysicsBackend {
   std::unique_ptr<Simulation> create(const RobotInstance& robot,
                                      const PhysicsSettings& settings) const override {
     return std::make_unique<OdeSimulation>(robot, settings, parameters_);
+  }
+
+  /// Names the loop for `morphodev bench physics`.
+  std::string reference_name() const override { return "bare ODE loop"; }
+
+  /// One evaluation as straight ODE calls (ode_bare_loop.hpp).
+  Vec3 run_reference(const RobotInstance& robot, const ReferenceRun& run) const override {
+    prepare_thread();
+    return bare_evaluation(robot, parameters_, run);
   }
 
  private:
