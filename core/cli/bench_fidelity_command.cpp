@@ -148,6 +148,15 @@ int bench_fidelity(const BenchFidelityOptions& options) {
         c.evaluation.physics_step = merged["physics_step"].get<double>();
         merged.erase("physics_step");
       }
+      // "robot" replaces the robot file (the same morphology parameters apply), e.g. a variant
+      // with the held legs locked.
+      if (merged.contains("robot")) {
+        if (!merged["robot"].is_string()) throw InputError("", "--setting", "robot: a robot file");
+        c.robot_file = fs::absolute(merged["robot"].get<std::string>());
+        c.robot = std::make_shared<const RobotModel>(RobotModel::load(c.robot_file));
+        c.robot_embedded = false;
+        merged.erase("robot");
+      }
       c.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, c.physics.plugin, merged,
                                                     "--setting", "/physics");
       row.push_back(std::make_unique<Evaluator>(c, plugins));
@@ -293,7 +302,7 @@ void add_bench_fidelity_command(CLI::App& bench, Action& action) {
   command->add_option("--setting", options->settings,
                       "A JSON object of physics parameters to compare, applied over the "
                       "reference; \"physics_step\" sets the step size, \"plugin\" another backend "
-                      "with its own parameters (repeatable)");
+                      "with its own parameters, \"robot\" another robot file (repeatable)");
   command->add_option("--reference", options->reference,
                       "JSON object of physics parameters for the reference (default: the "
                       "experiments' own)");
