@@ -16,12 +16,13 @@ quiet=(--threads 1 --quiet)
 
 fingerprint() { (cd "$1" && find . -type f -print0 | sort -z | xargs -0 sha256sum); }
 
-# case NAME EXPECTED-STDERR-TEXT RECOVERABLE DAMAGE-COMMAND...
+# case NAME EXPECTED-STDERR-TEXT RECOVERABLE DAMAGE-COMMAND... (damages a copy of $from)
+from=$work/base
 case_() {
   local name=$1 expected=$2 recoverable=$3
   shift 3
   local dir=$work/$name
-  cp -a "$work/base" "$dir"
+  cp -a "$from" "$dir"
   (cd "$dir" && eval "$@")
   local before; before=$(fingerprint "$dir")
   expect_exit 2 "$morphodev" run "$experiment" --out "$dir" --resume "${quiet[@]}" \
@@ -53,6 +54,15 @@ case_ cut_csv "$r/generations.csv: /: the last line is cut short" yes \
 case_ edited_csv "$r/generations.csv: /: line 2 differs from the checkpoint's row" yes \
   "sed -i '2s/^0,/0,9/' $r/generations.csv"
 case_ missing_champion "$r/champion.json: /: missing" yes "rm $r/champion.json"
+case_ cut_species "$r/species.csv: /: the last line is cut short" yes \
+  "truncate -s -2 $r/species.csv"
+# A finished run is not written again: only the check and --recover repair its files.
+from=$work/clean
+case_ finished_edited_species "$r/species.csv: /: line 2 differs from the checkpoint's row" yes \
+  "sed -i '2s/,[0-9]*\$/,999/' $r/species.csv"
+case_ finished_short_species "$r/species.csv: /: 2 species rows, but checkpoint.json has" yes \
+  "sed -i '4,\$d' $r/species.csv"
+from=$work/base
 case_ edited_experiment "experiment.json: /seed: cannot resume: the experiment differs" no \
   "sed -i 's/\"seed\": 11/\"seed\": 12/' experiment.json"
 

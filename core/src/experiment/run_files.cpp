@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "morphodev/experiment/results.hpp"
@@ -44,6 +46,49 @@ bool starts_with_generation(const std::string& row, std::size_t generation) {
 /// The checkpoint's rows when it passed check_checkpoint.
 std::vector<std::string> rows_of(const nlohmann::json& checkpoint) {
   return checkpoint.at("rows").get<std::vector<std::string>>();
+}
+
+/// The checkpoint's species.csv rows (none in checkpoints older than species.csv).
+std::vector<std::string> species_rows_of(const nlohmann::json& checkpoint) {
+  return checkpoint.value("species_rows", std::vector<std::string>{});
+}
+
+/// The problem of a csv file written from the checkpoint's `rows` ("generation,..." header,
+/// then the rows; `what` names them), or nothing when it is whole. A kill between the csv and
+/// the checkpoint leaves up to `max_extra` rows of the generation in flight (`generation`)
+/// after them: the run writes them again.
+std::optional<Problem> check_csv(const fs::path& file, const std::string& what,
+                                 const std::vector<std::string>& rows, std::size_t generation,
+                                 std::size_t max_extra, const std::string& checkpoint_name) {
+  std::vector<std::string> lines;
+  bool newline = true;
+  const std::string name = file.string();
+  if (!read_lines(file, &lines, &newline)) {
+    if (rows.empty()) return std::nullopt;
+    return Problem{name, "", "missing; its checkpoint has " + std::to_string(rows.size()) + " " +
+                                 what + " (rewrite it with --recover)"};
+  }
+  if (!newline) return Problem{name, "", "the last line is cut short (rewrite it with --recover)"};
+  if (lines.empty() || lines[0].rfind("generation,", 0) != 0) {
+    return Problem{name, "", "line 1: expected the header (rewrite it with --recover)"};
+  }
+  const std::size_t found = lines.size() - 1;
+  bool extra_ok = found >= rows.size() && found - rows.size() <= max_extra;
+  for (std::size_t i = rows.size() + 1; extra_ok && i < lines.size(); ++i) {
+    extra_ok = starts_with_generation(lines[i], generation);
+  }
+  if (!extra_ok) {
+    return Problem{name, "", std::to_string(found) + " " + what + ", but " + checkpoint_name +
+                                 " has " + std::to_string(rows.size()) +
+                                 " (rewrite it with --recover)"};
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (lines[i + 1] != rows[i]) {
+      return Problem{name, "", "line " + std::to_string(i + 2) +
+                                   " differs from the checkpoint's row (rewrite it with --recover)"};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -134,6 +179,12 @@ std::vector<Problem> check_checkpoint(const fs::path& file, const RunIdentity& i
       }
     }
   }
+  if (checkpoint.contains("species_rows")) {
+    const nlohmann::json& species = checkpoint["species_rows"];
+    bool strings = species.is_array();
+    for (std::size_t i = 0; strings && i < species.size(); ++i) strings = species[i].is_string();
+    if (!strings) problem("/species_rows", "expected an array of species.csv rows");
+  }
   for (const char* key : {"wall_seconds", "final_best", "best_ever"}) {
     if (!checkpoint.contains(key) || !checkpoint[key].is_number()) {
       problem(std::string("/") + key, "expected a number");
@@ -161,11 +212,11 @@ std::vector<Problem> check_run_folder(const fs::path& folder, const RunIdentity&
   const fs::path checkpoint_file = folder / kCheckpointFile;
   const fs::path csv_file = folder / kGenerationsFile;
   const fs::path champion_file = folder / kChampionFile;
-  std::vector<std::string> lines;
-  bool newline = true;
-  const bool has_csv = read_lines(csv_file, &lines, &newline);
-  const std::size_t csv_rows = lines.empty() ? 0 : lines.size() - 1;
   if (!fs::exists(checkpoint_file)) {
+    std::vector<std::string> lines;
+    bool newline = true;
+    read_lines(csv_file, &lines, &newline);
+    const std::size_t csv_rows = lines.empty() ? 0 : lines.size() - 1;
     // A kill before the first checkpoint leaves at most one row; the run starts over.
     if (csv_rows > 1) {
       return {{csv_file.string(), "",
@@ -182,30 +233,17 @@ std::vector<Problem> check_run_folder(const fs::path& folder, const RunIdentity&
   }
   const nlohmann::json checkpoint = read_json_file(checkpoint_file);
   const std::vector<std::string> rows = rows_of(checkpoint);
-  const std::string csv = csv_file.string();
-  if (!has_csv) {
-    if (!rows.empty()) problems.push_back({csv, "", "missing; its checkpoint has " +
-                                                        std::to_string(rows.size()) +
-                                                        " generations (rewrite it with --recover)"});
-  } else if (!newline) {
-    problems.push_back({csv, "", "the last line is cut short (rewrite it with --recover)"});
-  } else if (lines.empty() || lines[0].rfind("generation,", 0) != 0) {
-    problems.push_back({csv, "", "line 1: expected the header (rewrite it with --recover)"});
-  } else if (csv_rows < rows.size() || csv_rows > rows.size() + 1 ||
-             (csv_rows == rows.size() + 1 && !starts_with_generation(lines.back(), rows.size()))) {
-    // One row more is the generation written just before a kill; the run writes it again.
-    problems.push_back({csv, "", std::to_string(csv_rows) + " generation rows, but " +
-                                     checkpoint_file.filename().string() + " has " +
-                                     std::to_string(rows.size()) +
-                                     " (rewrite it with --recover)"});
-  } else {
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (lines[i + 1] != rows[i]) {
-        problems.push_back({csv, "", "line " + std::to_string(i + 2) +
-                                         " differs from the checkpoint's row (rewrite it with "
-                                         "--recover)"});
-        break;
-      }
+  const std::string checkpoint_name = checkpoint_file.filename().string();
+  // One generation row more, or more species rows of that generation, is the generation
+  // written just before a kill; the run writes it again.
+  if (auto found = check_csv(csv_file, "generation rows", rows, rows.size(), 1, checkpoint_name)) {
+    problems.push_back(*found);
+  }
+  if (checkpoint.contains("species_rows")) {  // older checkpoints did not keep them
+    if (auto found = check_csv(folder / kSpeciesFile, "species rows", species_rows_of(checkpoint),
+                               rows.size(), std::numeric_limits<std::size_t>::max(),
+                               checkpoint_name)) {
+      problems.push_back(*found);
     }
   }
   if (!rows.empty()) {
@@ -261,7 +299,9 @@ std::vector<std::string> recover_run_folder(const fs::path& folder, const RunIde
     }
   }
   if (!fs::exists(checkpoint_file)) {
-    for (const char* name : {kGenerationsFile, kChampionFile}) keep_damaged(folder / name);
+    for (const char* name : {kGenerationsFile, kSpeciesFile, kChampionFile}) {
+      keep_damaged(folder / name);
+    }
     actions.push_back(folder.string() + ": no whole checkpoint; the run starts over");
     return actions;
   }
@@ -270,6 +310,12 @@ std::vector<std::string> recover_run_folder(const fs::path& folder, const RunIde
   for (const std::string& row : rows_of(checkpoint)) text += row + "\n";
   write_file_atomically(folder / kGenerationsFile, text);
   actions.push_back("rewrote " + (folder / kGenerationsFile).string() + " from the checkpoint");
+  if (checkpoint.contains("species_rows")) {
+    std::string species = std::string(kSpeciesHeader) + "\n";
+    for (const std::string& row : species_rows_of(checkpoint)) species += row + "\n";
+    write_file_atomically(folder / kSpeciesFile, species);
+    actions.push_back("rewrote " + (folder / kSpeciesFile).string() + " from the checkpoint");
+  }
   if (checkpoint["generation"].get<int>() > 0) {
     const neat::Population population = neat::Population::restore(checkpoint["population"]);
     write_file_atomically(folder / kChampionFile,

@@ -25,6 +25,10 @@ inline constexpr const char* kCheckpointFile = "checkpoint.json";
 inline constexpr const char* kPreviousCheckpointFile = "checkpoint.prev.json";
 /// Written in every checkpoint's "format".
 inline constexpr const char* kCheckpointFormat = "morphodev-checkpoint-1";
+/// The species of every generation (the checkpoint's "species_rows").
+inline constexpr const char* kSpeciesFile = "species.csv";
+/// The first line of species.csv.
+inline constexpr const char* kSpeciesHeader = "generation,species_id,size";
 
 /// "run-NN".
 std::string run_folder_name(int run);
@@ -49,8 +53,9 @@ struct RunIdentity {
 };
 
 /// Problems of one run folder that make it unsafe to resume: a checkpoint that does not parse
-/// or does not belong to this run, a generations.csv shorter or longer than its checkpoint or
-/// with different rows, a champion.json missing or not the checkpoint's best. A folder left by
+/// or does not belong to this run, a generations.csv or species.csv shorter or longer than its
+/// checkpoint or with different rows, a champion.json missing or not the checkpoint's best. A
+/// folder left by
 /// a kill (no checkpoint yet, or one generation written past the checkpoint) has none.
 std::vector<Problem> check_run_folder(const std::filesystem::path& folder,
                                       const RunIdentity& identity);
@@ -61,7 +66,8 @@ std::vector<Problem> check_checkpoint(const std::filesystem::path& file,
 
 /// Repairs a damaged run folder for `--recover`: takes checkpoint.prev.json when the
 /// checkpoint is damaged (or starts the run over when both are, keeping the damaged files as
-/// *.damaged), then rewrites generations.csv and champion.json from the checkpoint. Returns
+/// *.damaged), then rewrites generations.csv, species.csv and champion.json from the
+/// checkpoint. Returns
 /// what it did, one line per action.
 std::vector<std::string> recover_run_folder(const std::filesystem::path& folder,
                                             const RunIdentity& identity,

@@ -74,8 +74,6 @@ void write_generations_csv(const fs::path& file, const std::string& header,
   write_file_atomically(file, text);
 }
 
-constexpr const char* kSpeciesHeader = "generation,species_id,size";
-
 /// The species.csv rows of a generation: the species its genomes were evaluated in.
 void append_species_rows(const neat::Population& population, std::vector<std::string>& rows) {
   for (const neat::Species& species : population.species()) {
@@ -180,7 +178,8 @@ class RunRunner {
       state.rows.push_back(generation_row(stats, *config_.robot, morphology, failed, reused, wall));
       state.wall_seconds += wall;
       write_generations_csv(folder / "generations.csv", header_, state.rows);
-      write_generations_csv(folder / "species.csv", kSpeciesHeader, state.species_rows);
+      write_generations_csv(folder / detail::kSpeciesFile, detail::kSpeciesHeader,
+                            state.species_rows);
       if (generation == 0 || population->best_ever_generation() != best_before ||
           population->best_ever_fitness() != best_fitness_before) {
         write_file_atomically(folder / "champion.json",
