@@ -6,7 +6,8 @@ set(MORPHODEV_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefi
 option(MORPHODEV_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 if(MORPHODEV_SANITIZE)
-  add_compile_options(-fsanitize=${MORPHODEV_SANITIZE} -fno-omit-frame-pointer -g)
+  # -g1: function names and line numbers in the reports, with less debug information to build.
+  add_compile_options(-fsanitize=${MORPHODEV_SANITIZE} -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${MORPHODEV_SANITIZE})
   if(MORPHODEV_SANITIZE MATCHES "undefined")
     # Undefined behaviour fails the test instead of printing a line and going on.
@@ -21,4 +22,11 @@ if(MORPHODEV_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The sanitizers the build runs under ("" without): tests of crashes expect the sanitizer's
+# report then, not morphodev's own crash message.
+set(MORPHODEV_ACTIVE_SANITIZERS "${MORPHODEV_SANITIZE}")
+if(MORPHODEV_FUZZ)
+  set(MORPHODEV_ACTIVE_SANITIZERS "address,undefined")
 endif()

@@ -27,11 +27,15 @@ target_compile_options(fixture_misbehaving PRIVATE ${MORPHODEV_WARNINGS})
 set_target_properties(fixture_misbehaving PROPERTIES CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/reliability_plugins/misbehaving")
+# In sanitizer builds the sanitizer reports the segfault, not morphodev's crash message.
+set(misbehaving_environment
+  "MORPHODEV_PLUGIN_PATH=${CMAKE_BINARY_DIR}/reliability_plugins/misbehaving"
+  "MORPHODEV_SANITIZED=${MORPHODEV_ACTIVE_SANITIZERS}")
 foreach(mode throw nan segfault hang)
   reliability_script(plugin_${mode} misbehaving_plugin.sh ${reliability_data}/misbehave.json
     ${reliability_work}/plugin_${mode} ${mode})
   set_tests_properties(reliability:plugin_${mode} PROPERTIES
-    ENVIRONMENT "MORPHODEV_PLUGIN_PATH=${CMAKE_BINARY_DIR}/reliability_plugins/misbehaving")
+    ENVIRONMENT "${misbehaving_environment}")
 endforeach()
 
 reliability_script(write_failures write_failures.sh

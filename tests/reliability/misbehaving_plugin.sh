@@ -32,8 +32,14 @@ case $mode in
     ;;
   segfault | hang)
     [[ $mode == segfault ]] && want=139 text="crashed (most likely in a plugin)"
+    # Sanitizer builds: the sanitizer reports the crash itself (and exits its own way).
+    [[ $mode == segfault && -n ${MORPHODEV_SANITIZED:-} ]] && want=any text="SEGV on unknown address"
     [[ $mode == hang ]] && want=3 text="has not returned after 1 s (--evaluation-limit); a plugin hangs"
-    [[ $got -eq $want ]] || fail "$mode: expected exit $want, got $got"
+    if [[ $want == any ]]; then
+      [[ $got -ne 0 ]] || fail "$mode: expected the process to fail, exit 0"
+    else
+      [[ $got -eq $want ]] || fail "$mode: expected exit $want, got $got"
+    fi
     grep -qF "$text" "$work/stderr.txt" || fail "$mode: no message"
     [[ $(rows "$work/bad") -eq 1 && $(checkpoint_rows "$work/bad/run-01/checkpoint.json") -eq 1 ]] ||
       fail "$mode: the first generation's checkpoint is not intact"
