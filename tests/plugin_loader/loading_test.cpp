@@ -53,6 +53,17 @@ TEST_CASE("a plugin object is built from its resolved parameters") {
   CHECK(values.at("fixture_generation") == Approx(7.0));
 }
 
+TEST_CASE("create validates the parameters and fills the schema's defaults before the factory") {
+  const PluginRegistry registry = fixture::discover("good");
+  // The fixture's factory reads "value" without a fallback: the default must arrive.
+  const auto strategy = registry.create<DevelopmentStrategy>(kGood, nlohmann::json::object());
+  CHECK(strategy->at({1, 10, 0.0}).at("fixture_parameter") == Approx(1.5));
+  CHECK_THROWS_AS(registry.create<DevelopmentStrategy>(kGood, {{"value", "high"}}),
+                  morphodev::InputError);
+  CHECK_THROWS_AS(registry.create<DevelopmentStrategy>(kGood, {{"valu", 1.0}}),
+                  morphodev::InputError);
+}
+
 TEST_CASE("a plugin object keeps working after its registry is destroyed") {
   std::shared_ptr<DevelopmentStrategy> strategy;
   {

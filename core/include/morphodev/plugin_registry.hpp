@@ -80,17 +80,20 @@ class PluginRegistry {
                                     const nlohmann::json& parameters, const std::string& file,
                                     const std::string& pointer) const;
 
-  /// Creates a plugin object from already resolved parameters. The object keeps its library
-  /// loaded. @throws PluginError when the plugin's factory fails.
+  /// Creates a plugin object. The parameters are validated against the plugin's schema and
+  /// completed with its defaults (resolve_parameters) before the factory runs, so a plugin reads
+  /// typed values and never checks a range its schema states. The object keeps its library
+  /// loaded. @throws InputError for parameters the schema refuses; PluginError when the
+  /// plugin's factory fails.
   std::shared_ptr<PluginBase> create_base(const std::string& name,
-                                          const nlohmann::json& resolved_parameters) const;
+                                          const nlohmann::json& parameters) const;
 
   /// Typed create(); Interface is PhysicsBackend, DevelopmentStrategy or FitnessFunction.
   template <typename Interface>
   std::shared_ptr<Interface> create(const std::string& name,
-                                    const nlohmann::json& resolved_parameters) const {
+                                    const nlohmann::json& parameters) const {
     check_kind(name, PluginKindOf<Interface>::value);
-    std::shared_ptr<PluginBase> base = create_base(name, resolved_parameters);
+    std::shared_ptr<PluginBase> base = create_base(name, parameters);
     return std::shared_ptr<Interface>(base, static_cast<Interface*>(base.get()));
   }
 

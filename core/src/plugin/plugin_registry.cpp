@@ -12,6 +12,7 @@
 
 #include "morphodev/io/json_schema.hpp"
 #include "morphodev/plugin.hpp"
+#include "morphodev/plugin_parameters.hpp"
 
 namespace morphodev {
 
@@ -246,23 +247,17 @@ nlohmann::json PluginRegistry::resolve_parameters(PluginKind kind, const std::st
   std::vector<Problem> problems =
       validate_json(given, info->parameters_schema, file, pointer + "/params");
   if (!problems.empty()) throw InputError(std::move(problems));
-  nlohmann::json resolved = given;
-  const auto properties = info->parameters_schema.find("properties");
-  if (properties != info->parameters_schema.end() && properties->is_object()) {
-    for (const auto& [key, property] : properties->items()) {
-      if (!resolved.contains(key) && property.is_object() && property.contains("default")) {
-        resolved[key] = property["default"];
-      }
-    }
-  }
-  return resolved;
+  return with_schema_defaults(info->parameters_schema, given);
 }
 
-std::shared_ptr<PluginBase> PluginRegistry::create_base(
-    const std::string& name, const nlohmann::json& resolved_parameters) const {
+std::shared_ptr<PluginBase> PluginRegistry::create_base(const std::string& name,
+                                                        const nlohmann::json& parameters) const {
   const auto it = std::find_if(plugins_.begin(), plugins_.end(),
                                [&](const PluginInfo& info) { return info.name == name; });
   if (it == plugins_.end()) throw PluginError("unknown plugin \"" + name + "\"");
+  // Validated and completed here too, so no factory ever sees parameters its schema refuses.
+  const nlohmann::json resolved_parameters =
+      resolve_parameters(it->kind, name, parameters, "plugin " + name, "");
   std::shared_ptr<Library> library = libraries_[static_cast<size_t>(it - plugins_.begin())];
   auto* create = &library->library.get<PluginCreateFunction>(kCreateSymbol);
   char error[1024] = {0};

@@ -1,5 +1,7 @@
 #include "mujoco_parameters.hpp"
 
+#include "morphodev/plugin_parameters.hpp"
+
 namespace morphodev::mujoco {
 
 const char* const kParametersSchema = R"json({
@@ -31,15 +33,7 @@ const char* const kParametersSchema = R"json({
 
 MujocoParameters read_parameters(const nlohmann::json& resolved) {
   MujocoParameters p;
-  p.friction = resolved.at("friction").get<double>();
-  p.servo_velocity_gain = resolved.at("servo_velocity_gain").get<double>();
-  p.servo_velocity_gain_linear = resolved.at("servo_velocity_gain_linear").get<double>();
-  p.contact_timeconst = resolved.at("contact_timeconst").get<double>();
-  p.contact_dampratio = resolved.at("contact_dampratio").get<double>();
-  p.limit_timeconst = resolved.at("limit_timeconst").get<double>();
-  p.cone = resolved.at("cone").get<std::string>();
-  p.solver_iterations = resolved.at("solver_iterations").get<int>();
-  p.noslip_iterations = resolved.at("noslip_iterations").get<int>();
+  read_fields(resolved, p);
   return p;
 }
 

@@ -2,7 +2,7 @@
 
 /// @file
 /// Parameters of the physics.mujoco plugin: the JSON Schema (the one statement of names, ranges
-/// and defaults) and the typed values read from parameters the registry has validated.
+/// and defaults), the typed fields, and the one list tying each field to its key.
 
 #include <string>
 
@@ -35,7 +35,21 @@ struct MujocoParameters {
   int noslip_iterations;
 };
 
-/// Reads parameters that PluginRegistry::resolve_parameters validated and completed.
+/// Visits every field with its key: visit("friction", p.friction), ... (the one field list).
+template <typename P, typename Visitor>
+void for_each_field(P& p, Visitor&& visit) {
+  visit("friction", p.friction);
+  visit("servo_velocity_gain", p.servo_velocity_gain);
+  visit("servo_velocity_gain_linear", p.servo_velocity_gain_linear);
+  visit("contact_timeconst", p.contact_timeconst);
+  visit("contact_dampratio", p.contact_dampratio);
+  visit("limit_timeconst", p.limit_timeconst);
+  visit("cone", p.cone);
+  visit("solver_iterations", p.solver_iterations);
+  visit("noslip_iterations", p.noslip_iterations);
+}
+
+/// Reads parameters that the registry validated and completed.
 /// @throws nlohmann::json::exception when a key is missing or has the wrong type.
 MujocoParameters read_parameters(const nlohmann::json& resolved);
 

@@ -11,7 +11,7 @@ using namespace morphodev;
 namespace {
 
 Observation stand(const RobotInstance& robot, bool merge, int steps) {
-  ode::OdeParameters p;
+  ode::OdeParameters p = ode::parse_parameters({});
   p.merge_locked_joints = merge;
   p.direct_solver = true;  // exact solves, so that only the model differs
   ode::OdeSimulation sim(robot, PhysicsSettings{}, p);
@@ -45,16 +45,19 @@ TEST_CASE("ode simulation: QuickStep draws from per-simulation random numbers", 
 TEST_CASE("ode simulation: robots that cannot be built are refused", "[ode]") {
   RobotInstance bad = conformance::quadruped(0.0);
   bad.bodies[2].mass = 0.0;
-  CHECK_THROWS_AS(ode::OdeSimulation(bad, PhysicsSettings{}, {}), std::invalid_argument);
+  CHECK_THROWS_AS(ode::OdeSimulation(bad, PhysicsSettings{}, ode::parse_parameters({})),
+                  std::invalid_argument);
   RobotInstance loop = conformance::quadruped(0.0);
   loop.joints[0].child = 0;
-  CHECK_THROWS_AS(ode::OdeSimulation(loop, PhysicsSettings{}, {}), std::invalid_argument);
+  CHECK_THROWS_AS(ode::OdeSimulation(loop, PhysicsSettings{}, ode::parse_parameters({})),
+                  std::invalid_argument);
   const RobotInstance good = conformance::quadruped(0.0);
-  ode::OdeSimulation sim(good, PhysicsSettings{}, {});
+  ode::OdeSimulation sim(good, PhysicsSettings{}, ode::parse_parameters({}));
   CHECK_THROWS_AS(sim.set_targets({1.0}), std::invalid_argument);
 }
 
-TEST_CASE("ode simulation: the robot's self_collision makes unjoined robot bodies collide", "[ode]") {
+TEST_CASE("ode simulation: the robot's self_collision makes unjoined robot bodies collide",
+          "[ode]") {
   // Two free boxes, one 0.3 m above the other: with self-collision the top one lands on the
   // bottom one (centre at 0.15 m), without it falls through to the ground (0.05 m).
   RobotInstance stack = conformance::sliding_box({0, 0, 0});
@@ -62,7 +65,7 @@ TEST_CASE("ode simulation: the robot's self_collision makes unjoined robot bodie
   const auto top_height = [&](bool self_collision) {
     RobotInstance robot = stack;
     robot.self_collision = self_collision;
-    ode::OdeSimulation sim(robot, PhysicsSettings{}, {});
+    ode::OdeSimulation sim(robot, PhysicsSettings{}, ode::parse_parameters({}));
     for (int i = 0; i < 300; ++i) sim.step();
     return sim.observe().bodies[1].pose.position[2];
   };
