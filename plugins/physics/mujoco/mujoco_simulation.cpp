@@ -7,9 +7,7 @@
 
 namespace morphodev::mujoco {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+constexpr double kPi = 3.14159265358979323846;  // a namespace-scope const: internal linkage
 
 MujocoSimulation::MujocoSimulation(const RobotInstance& robot, const PhysicsSettings& settings,
                                    std::shared_ptr<const mjModel> model,

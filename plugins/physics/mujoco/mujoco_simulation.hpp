@@ -45,8 +45,7 @@ class MujocoSimulation final : public Simulation {
   bool do_step() override;
   /// Every body's pose and velocity, every joint's position.
   void do_observe(Observation& observation) override;
-  /// The servo law's target speed: gain times the error (the shorter way for cyclic joints),
-  /// capped at max_speed.
+  /// The servo law's target speed: gain x error (the shorter way if cyclic), within max_speed.
   double speed_for(const Servo& servo) const;
 
   double step_;
