@@ -35,6 +35,7 @@ struct BenchNeatOptions {
   std::string profile = "tuned";
   std::string ablate;       // empty: none
   std::string neat_json;    // parameters set over the profile
+  std::string champion_test;  // empty: the profile's (tuned: best, neat2002: species)
 };
 
 /// Paper figures (Stanley & Miikkulainen 2002; docs/study.md#neat-benchmarks).
@@ -50,6 +51,7 @@ struct Summary {
   double mean = 0, sd = 0, median = 0, worst = 0;
   double generations = 0;
   double hidden = 0, links = 0;
+  double generalisation = 0;  // mean score of the solutions (pole-nv)
 };
 
 Summary summarise(const std::vector<nb::RunResult>& results) {
@@ -63,6 +65,7 @@ Summary summarise(const std::vector<nb::RunResult>& results) {
     s.generations += r.generations;
     s.hidden += r.hidden;
     s.links += r.links;
+    s.generalisation += r.generalisation;
   }
   if (s.solved == 0) return s;
   const double n = s.solved;
@@ -76,6 +79,7 @@ Summary summarise(const std::vector<nb::RunResult>& results) {
   s.generations /= n;
   s.hidden /= n;
   s.links /= n;
+  s.generalisation /= n;
   return s;
 }
 
@@ -124,23 +128,32 @@ int run_task(const BenchNeatOptions& o) {
   } else if (!o.ablate.empty()) {
     paper = Paper{0, "-", "-"};
   }
+  const std::string champion_test =
+      !o.champion_test.empty() ? o.champion_test : (o.profile == "tuned" ? "best" : "species");
+  const nb::ChampionTest champion =
+      champion_test == "best" ? nb::ChampionTest::best : nb::ChampionTest::species;
   std::vector<nb::RunResult> results(static_cast<std::size_t>(runs));
   tbb::parallel_for(0, runs, [&](int r) {
     const std::uint64_t seed = nb::run_seed(o.seed, r);
-    results[static_cast<std::size_t>(r)] = is_xor
-                                               ? nb::run_xor(p, seed, max_generations)
-                                               : nb::run_pole(p, seed, max_generations, velocities);
+    results[static_cast<std::size_t>(r)] =
+        is_xor ? nb::run_xor(p, seed, max_generations)
+               : nb::run_pole(p, seed, max_generations, velocities, champion);
   });
   const Summary s = summarise(results);
   if (o.json) {
     nlohmann::json per_run = nlohmann::json::array();
     for (const auto& r : results) {
-      per_run.push_back({{"seed", r.seed},
-                         {"solved", r.solved},
-                         {"evaluations", r.evaluations},
-                         {"generations", r.generations},
-                         {"hidden", r.hidden},
-                         {"links", r.links}});
+      nlohmann::json run = {{"seed", r.seed},
+                            {"solved", r.solved},
+                            {"evaluations", r.evaluations},
+                            {"generations", r.generations},
+                            {"hidden", r.hidden},
+                            {"links", r.links}};
+      if (o.task == "pole-nv") {
+        run["generalisation"] = r.generalisation;
+        run["long_runs_passed"] = r.long_runs_passed;
+      }
+      per_run.push_back(run);
     }
     nlohmann::json out = {{"task", o.task},
                           {"runs", runs},
@@ -155,9 +168,11 @@ int run_task(const BenchNeatOptions& o) {
                           {"generations_mean", s.generations},
                           {"hidden_mean", s.hidden},
                           {"links_mean", s.links},
+                          {"generalisation_mean", s.generalisation},
                           {"paper_evaluations_mean", paper.evaluations},
                           {"profile", o.profile},
                           {"ablate", o.ablate},
+                          {"champion_test", o.task == "pole-nv" ? champion_test : ""},
                           {"parameters", p.to_json()},
                           {"per_run", per_run}};
     std::cout << out.dump(2) << '\n';
@@ -165,10 +180,11 @@ int run_task(const BenchNeatOptions& o) {
   }
   std::printf(
       "NEAT benchmark %s: %d runs, seed %llu, profile %s%s%s, population %d, at most %d "
-      "generations\n",
+      "generations%s%s\n",
       o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), o.profile.c_str(),
       o.ablate.empty() ? "" : ", without ", o.ablate.c_str(), p.population_size,
-      max_generations);
+      max_generations, o.task == "pole-nv" ? ", champion test " : "",
+      o.task == "pole-nv" ? champion_test.c_str() : "");
   row("", "morphodev", "Stanley 2002");
   row("solved runs", std::to_string(s.solved) + "/" + std::to_string(runs),
       is_xor ? "100/100" : "-");
@@ -181,6 +197,9 @@ int run_task(const BenchNeatOptions& o) {
   row("generations, mean", fixed(s.generations, 2), "-");
   row("hidden neurons of solutions", fixed(s.hidden, 2), paper.hidden);
   row("enabled links of solutions", fixed(s.links, 2), "-");
+  if (o.task == "pole-nv") {
+    row("generalisation of solutions", fixed(s.generalisation, 1) + "/625", "286/625");
+  }
   std::printf("  (means over solved runs; evaluations counted in evaluation order%s)\n",
               o.task == "pole-nv" ? ", whole generations" : "");
   return 0;
@@ -241,6 +260,11 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
                   "leave out one component, as the paper's ablations: mating, speciation, growth "
                   "(fixed topology) or initial-topology (random initial topologies)")
       ->check(CLI::IsMember({"mating", "speciation", "growth", "initial-topology"}));
+  cmd->add_option("--champion-test", options->champion_test,
+                  "pole-nv: the genome tested each generation: best (the generation's best; "
+                  "default of the tuned profile) or species (Stanley's NEAT code: the champion "
+                  "of the best species not tested since it improved; default of neat2002)")
+      ->check(CLI::IsMember({"best", "species"}));
   cmd->add_option("--neat", options->neat_json,
                   "JSON object of NEAT parameters set over the profile, e.g. "
                   "'{\"mutation_scheme\": \"roulette\"}'");

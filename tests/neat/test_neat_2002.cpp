@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 #include "morphodev/errors.hpp"
 #include "morphodev/neat/benchmarks.hpp"
@@ -154,4 +156,102 @@ TEST_CASE("neat 2002: the profile and the ablations") {
     pop.epoch();
     REQUIRE(pop.species_count() == 1);
   }
+}
+
+namespace {
+
+/// A population of many species (weights alone tell them apart) whose structure grows.
+NeatParameters many_species(int stagnation_age) {
+  NeatParameters p;
+  p.population_size = 60;
+  p.dynamic_compatibility = false;
+  p.compat_threshold = 0.5;
+  p.weight_diff_coeff = 3.0;
+  p.mutation_scheme = MutationScheme::independent;
+  p.mutate_add_neuron_prob = 0.5;
+  p.mutate_add_link_prob = 0.5;
+  p.mutate_weights_prob = 1.0;
+  p.population_stagnation_age = stagnation_age;
+  return p;
+}
+
+/// Distinct sets of neuron ids among the genomes.
+std::size_t structures(const Population& pop) {
+  std::set<std::vector<int>> seen;
+  for (const Genome& g : pop.genomes()) {
+    std::vector<int> ids;
+    for (const NeuronGene& n : g.neurons()) ids.push_back(n.id);
+    seen.insert(ids);
+  }
+  return seen.size();
+}
+
+}  // namespace
+
+TEST_CASE("neat 2002: population_stagnation_age gives every offspring to the two best champions") {
+  for (int age : {0, 3}) {
+    Population pop(many_species(age), 3, 1, 11);
+    // The best never rises after generation 0, so the fourth epoch finds 3 stagnant generations.
+    for (int generation = 0; generation < 4; ++generation) {
+      for (std::size_t i = 0; i < pop.genomes().size(); ++i) pop.set_fitness(i, 1.0);
+      pop.epoch();
+    }
+    INFO("population_stagnation_age " << age);
+    if (age == 0) {
+      REQUIRE(structures(pop) > 2);
+    } else {
+      // Children of two champions by weight changes or one new link: two neuron sets at most.
+      REQUIRE(structures(pop) <= 2);
+    }
+  }
+}
+
+TEST_CASE("neat 2002: population_stagnation_age is saved in the checkpoint") {
+  Population pop(many_species(5), 3, 1, 2);
+  for (int generation = 0; generation < 3; ++generation) {
+    for (std::size_t i = 0; i < pop.genomes().size(); ++i) pop.set_fitness(i, 1.0);
+    pop.epoch();
+  }
+  Population copy = Population::restore(pop.checkpoint());
+  // Stagnant generations 1 and 2 came before the restore; the sixth epoch finds 5.
+  for (int generation = 0; generation < 3; ++generation) {
+    for (std::size_t i = 0; i < pop.genomes().size(); ++i) {
+      pop.set_fitness(i, 1.0);
+      copy.set_fitness(i, 1.0);
+    }
+    pop.epoch();
+    copy.epoch();
+  }
+  REQUIRE(copy.checkpoint() == pop.checkpoint());
+  REQUIRE(structures(pop) <= 2);  // the stagnation came after the restore
+}
+
+TEST_CASE("neat 2002: the species champion test moves on to species not yet tested") {
+  NeatParameters p = many_species(0);
+  p.mutate_add_neuron_prob = p.mutate_add_link_prob = 0.0;
+  Population pop(p, 3, 1, 5);
+  REQUIRE(pop.species().size() > 3);
+  for (std::size_t i = 0; i < pop.genomes().size(); ++i) {
+    pop.set_fitness(i, 1.0 + static_cast<double>(i));
+  }
+  std::map<int, bool> checked;
+  const std::size_t best = bench::genome_to_test(pop, bench::ChampionTest::best, checked);
+  REQUIRE(best == pop.genomes().size() - 1);
+  REQUIRE(bench::genome_to_test(pop, bench::ChampionTest::species, checked) == best);
+  auto species_of = [&](std::size_t index) {
+    for (const Species& s : pop.species()) {
+      if (std::find(s.members.begin(), s.members.end(), index) != s.members.end()) return s.id;
+    }
+    return -1;
+  };
+  const int tested = species_of(best);
+  pop.epoch();
+  // Nothing improves now: the tested species stays checked, the test moves to another one.
+  for (std::size_t i = 0; i < pop.genomes().size(); ++i) pop.set_fitness(i, 0.5);
+  std::set<int> seen = {tested};
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t next = bench::genome_to_test(pop, bench::ChampionTest::species, checked);
+    REQUIRE(seen.insert(species_of(next)).second);
+  }
+  REQUIRE(bench::genome_to_test(pop, bench::ChampionTest::best, checked) == 0);
 }

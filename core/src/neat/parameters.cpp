@@ -99,6 +99,7 @@ void for_each_field(P& p, V&& v) {
   v("kill_worst_species", p.kill_worst_species);
   v("kill_worst_species_each", p.kill_worst_species_each, 0, 1000000);
   v("kill_worst_age", p.kill_worst_age, 0, 1000000);
+  v("population_stagnation_age", p.population_stagnation_age, 0, 1000000);
   v("survival_rate", p.survival_rate, 0.0, 1.0);
   v("crossover_rate", p.crossover_rate, 0.0, 1.0);
   v("multipoint_crossover_rate", p.multipoint_crossover_rate, 0.0, 1.0);

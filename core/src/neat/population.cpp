@@ -252,6 +252,9 @@ GenerationStats Population::epoch() {
     best_ever_ = genomes_[best];
     best_ever_fitness_ = fitness_[best];
     best_ever_generation_ = generation_;
+    population_stagnation_ = 0;
+  } else {
+    ++population_stagnation_;
   }
 
   // Dynamic threshold, from the number of species this generation had.
@@ -303,7 +306,27 @@ GenerationStats Population::epoch() {
     }
     if (worst < species_.size()) eligible[worst] = false;
   }
-  const std::vector<int> counts = offspring_counts(eligible, stagnant);
+  // Population stagnation: the two best species get every offspring, from their champions.
+  std::vector<bool> from_champion(species_.size(), false);
+  std::vector<int> counts;
+  if (p.population_stagnation_age > 0 && population_stagnation_ >= p.population_stagnation_age) {
+    population_stagnation_ = 0;
+    std::vector<std::size_t> order(species_.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return fitness_[species_[a].members.front()] > fitness_[species_[b].members.front()];
+    });
+    counts.assign(species_.size(), 0);
+    const int half = order.size() > 1 ? p.population_size / 2 : p.population_size;
+    counts[order[0]] = half;
+    if (order.size() > 1) counts[order[1]] = p.population_size - half;
+    for (std::size_t k = 0; k < std::min<std::size_t>(2, order.size()); ++k) {
+      species_[order[k]].gens_no_improvement = 0;
+      from_champion[order[k]] = true;
+    }
+  } else {
+    counts = offspring_counts(eligible, stagnant);
+  }
 
   // Reproduction, species by species, in id order.
   if (!p.innovations_forever) innovations_.clear();
@@ -319,6 +342,20 @@ GenerationStats Population::epoch() {
         size < static_cast<std::size_t>(p.champion_min_species_size)
             ? 0
             : std::min({count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
+    if (from_champion[s]) {
+      const Genome& champion = genomes_[sp.members.front()];
+      next.push_back(champion);
+      for (std::size_t k = 1; k < count; ++k) {
+        Genome child = champion;
+        if (p.mutate_add_link_prob == 0.0 || rng_.chance(0.8)) {
+          child.mutate_weights(p, rng_);
+        } else {
+          child.mutate_add_link(p, innovations_, rng_);
+        }
+        next.push_back(std::move(child));
+      }
+      continue;
+    }
     for (std::size_t k = 0; k < count; ++k) {
       next.push_back(k < elites ? genomes_[sp.members[k]] : reproduce_one(s, pool));
     }

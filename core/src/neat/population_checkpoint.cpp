@@ -59,7 +59,7 @@ nlohmann::json Population::checkpoint() const {
             {"fitness", best_ever_fitness_},
             {"generation", best_ever_generation_}};
   }
-  return {{"format", "morphodev-neat-checkpoint"},
+  nlohmann::json out = {{"format", "morphodev-neat-checkpoint"},
           {"version", 1},
           {"parameters", parameters_.to_json()},
           {"num_inputs", num_inputs_},
@@ -74,6 +74,11 @@ nlohmann::json Population::checkpoint() const {
           {"fitness", fitness},
           {"species", species},
           {"best_ever", best}};
+  // Only written when it acts, so that checkpoints without it stay as they were.
+  if (parameters_.population_stagnation_age > 0) {
+    out["population_stagnation"] = population_stagnation_;
+  }
+  return out;
 }
 
 Population Population::restore(const nlohmann::json& j, const std::string& file) {
@@ -154,6 +159,10 @@ Population Population::restore(const nlohmann::json& j, const std::string& file)
         number(member(best, "fitness", file, "/best_ever"), 0.0, file, "/best_ever/fitness");
     pop.best_ever_generation_ =
         static_cast<int>(integer(best, "generation", file, "/best_ever", 0, 1 << 30));
+  }
+  if (j.contains("population_stagnation")) {
+    pop.population_stagnation_ =
+        static_cast<int>(integer(j, "population_stagnation", file, "", 0, 1 << 30));
   }
   return pop;
 }

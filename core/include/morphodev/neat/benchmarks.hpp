@@ -6,12 +6,18 @@
 /// `morphodev bench neat TASK`; each run is deterministic for its seed.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "morphodev/neat/genome.hpp"
 #include "morphodev/neat/parameters.hpp"
+
+namespace morphodev::neat {
+class Population;
+}
 
 namespace morphodev::neat::bench {
 
@@ -31,6 +37,22 @@ struct RunResult {
   int links = 0;
   /// The solution (or the last generation's best), for inspection.
   Genome solution;
+  /// Double pole without velocities: starts (of 625) the solution balances for 1,000 steps;
+  /// when unsolved, the best score of a tested genome (-1: none balanced 100,000 steps).
+  int generalisation = -1;
+  /// Double pole without velocities: tested genomes that balanced 100,000 steps.
+  int long_runs_passed = 0;
+};
+
+/// Which genome double pole without velocities tests each generation (100,000 steps from the
+/// standard start, then generalisation).
+enum class ChampionTest {
+  /// The generation's best genome.
+  best,
+  /// Stanley's released NEAT code: the champion of the best species (by its best fitness)
+  /// whose best fitness rose since its champion was last tested; when there is none, the
+  /// best species' champion.
+  species,
 };
 
 /// The 2002 paper's XOR setting in this core's terms: population 150, steepened sigmoid
@@ -84,11 +106,19 @@ class DoublePole {
 };
 
 /// One double pole run. With velocities: fitness = steps balanced (max 100,000), solved at
-/// 100,000. Without: Gruau's damped fitness over 1,000 steps; each generation's champion is
-/// tested for 100,000 steps and then for generalisation (balances 1,000 steps from at least
-/// 200 of 625 start states); evaluations count whole generations.
+/// 100,000. Without: Gruau's damped fitness over 1,000 steps; each generation one genome
+/// (chosen by `champion`) is tested for 100,000 steps and then for generalisation (balances
+/// 1,000 steps from at least 200 of 625 start states); evaluations count whole generations.
 RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max_generations,
-                   bool velocities);
+                   bool velocities, ChampionTest champion = ChampionTest::best);
+/// The genome (index) that double pole without velocities tests this generation, by `rule`.
+/// `checked` maps species ids to "its champion was tested since its best fitness last rose";
+/// the caller keeps it from one generation to the next.
+std::size_t genome_to_test(const Population& population, ChampionTest rule,
+                           std::map<int, bool>& checked);
+/// Starts (of the 625 of the NEAT paper) from which `genome` balances both poles without
+/// velocities for 1,000 steps.
+int generalisation_score(const Genome& genome, bool neuron_bias);
 
 /// Time of Population::epoch() alone (selection, reproduction, speciation).
 struct EpochTiming {

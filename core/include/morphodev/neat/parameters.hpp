@@ -152,6 +152,12 @@ struct NeatParameters {
   int kill_worst_species_each = 20;
   /// Minimum age of a species to be killed as the worst.
   int kill_worst_age = 40;
+  /// When the population's best fitness has not risen for this many generations, only the two
+  /// species with the best champions reproduce, half the offspring each, all from their
+  /// champion (one clone, the rest with mutated weights or, one in five, an added link), and
+  /// their stagnation counts restart: the "delta coding" of Stanley's NEAT code, which uses
+  /// species_dropoff_age + 5. 0 = off.
+  int population_stagnation_age = 0;
 
   // ---- reproduction ----
   /// Fraction of each species (the best) allowed to be parents.

@@ -114,6 +114,7 @@ class Population {
   Genome best_ever_;
   double best_ever_fitness_ = -std::numeric_limits<double>::infinity();
   int best_ever_generation_ = -1;
+  int population_stagnation_ = 0;  // generations since the best ever last rose
 };
 
 }  // namespace morphodev::neat

@@ -95,10 +95,10 @@ NeatParameters neat_2002_parameters(bool large_population) {
   // do not reproduce; champions of species of more than five copied; weights mutated in 80 %
   // of genomes, each perturbed (90 %) or replaced (10 %); disabled genes stay disabled with
   // 75 %; 25 % of offspring by mutation only; interspecies mating 0.001; add-node 0.03,
-  // add-link 0.05; sigmoid slope 4.9. Not in the paper, from its released code: survival 20 %
-  // (parents uniform among the best floor(0.2 n) + 1), mutation power 2.5, weights capped at
-  // +-8, multipoint crossover 60 %, 80 % of mated offspring mutated, recurrent links 20 % of
-  // new links (half of them self-loops). The code lets a structural mutation exclude the
+  // add-link 0.05; matching genes inherited randomly; sigmoid slope 4.9. Not in the paper, from
+  // its released code: survival 20 % (parents uniform among the best floor(0.2 n) + 1),
+  // mutation power 2.5, weights capped at +-8, 80 % of mated offspring mutated, recurrent
+  // links 20 % of new links (half of them self-loops). The code lets a structural mutation exclude the
   // others (mutation_scheme "neat"); the profile follows the text (each independently).
   NeatParameters p;
   p.population_size = large_population ? 1000 : 150;
@@ -120,7 +120,7 @@ NeatParameters neat_2002_parameters(bool large_population) {
   p.nonpositive_fitness = NonpositiveFitness::shift;
   p.crossover_rate = 0.75;
   p.interspecies_crossover_rate = 0.001;
-  p.multipoint_crossover_rate = 0.6;
+  p.multipoint_crossover_rate = 1.0;  // "matching genes are inherited randomly"
   p.overall_mutation_rate = 0.8;
   p.elite_fraction = 0.0;
   p.champion_min_species_size = 6;

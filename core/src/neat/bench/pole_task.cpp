@@ -1,5 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
+#include <vector>
 
 #include "morphodev/neat/benchmarks.hpp"
 #include "morphodev/neat/network.hpp"
@@ -77,8 +80,9 @@ double damped_fitness(Network& net) {
   return 0.1 * f1 + 0.9 * f2;
 }
 
-/// Balances 1,000 steps from at least 200 of the 625 standard start states.
-bool generalises(Network& net) {
+/// Starts (of 625: x, x', theta1, theta1' each at 0.05, 0.25, 0.5, 0.75, 0.95 of its range)
+/// from which the network balances 1,000 steps.
+int generalisation_of(Network& net) {
   static constexpr double kLevels[5] = {0.05, 0.25, 0.5, 0.75, 0.95};
   const double deg = 3.14159265358979323846 / 180.0;
   int good = 0;
@@ -97,13 +101,52 @@ bool generalises(Network& net) {
       }
     }
   }
-  return good >= 200;
+  return good;
 }
 
 }  // namespace
 
+std::size_t genome_to_test(const Population& pop, ChampionTest rule, std::map<int, bool>& checked) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < pop.genomes().size(); ++i) {
+    if (pop.fitness(i) > pop.fitness(best)) best = i;
+  }
+  if (rule == ChampionTest::best) return best;
+  struct Entry {
+    int id;
+    std::size_t champion;
+    double fitness;
+  };
+  std::vector<Entry> order;
+  for (const Species& s : pop.species()) {
+    std::size_t champion = s.members.front();
+    for (std::size_t m : s.members) {
+      if (pop.fitness(m) > pop.fitness(champion)) champion = m;
+    }
+    const double f = pop.fitness(champion);
+    if (f > s.best_fitness) checked[s.id] = false;  // new species too (best -infinity)
+    order.push_back({s.id, champion, f});
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Entry& a, const Entry& b) { return a.fitness > b.fitness; });
+  const Entry* pick = &order.front();
+  for (const Entry& e : order) {
+    if (!checked[e.id]) {
+      pick = &e;
+      break;
+    }
+  }
+  checked[pick->id] = true;
+  return pick->champion;
+}
+
+int generalisation_score(const Genome& genome, bool neuron_bias) {
+  Network net(genome, neuron_bias);
+  return generalisation_of(net);
+}
+
 RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max_generations,
-                   bool velocities) {
+                   bool velocities, ChampionTest champion_test) {
   Population pop(parameters, velocities ? 7 : 4, 1, seed);
   RunResult result;
   result.seed = seed;
@@ -115,9 +158,9 @@ RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max
     result.hidden = g.num_hidden();
     result.links = g.num_links();
   };
+  std::map<int, bool> checked;
   for (int gen = 0; gen < max_generations; ++gen) {
     const auto& genomes = pop.genomes();
-    std::size_t champion = 0;
     for (std::size_t i = 0; i < genomes.size(); ++i) {
       Network net(genomes[i], parameters.neuron_bias_in_activation);
       double fitness = 0.0;
@@ -132,15 +175,20 @@ RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max
         fitness = damped_fitness(net);
       }
       pop.set_fitness(i, fitness);
-      if (fitness > pop.fitness(champion)) champion = i;
     }
     if (!velocities) {
+      const std::size_t champion = genome_to_test(pop, champion_test, checked);
       Network net(genomes[champion], parameters.neuron_bias_in_activation);
-      if (balance(net, DoublePole::standard_start(), false, kBalanceSteps) == kBalanceSteps &&
-          generalises(net)) {
-        finish(genomes[champion], pop.evaluations() + static_cast<long long>(genomes.size()),
-               gen + 1);
-        return result;
+      if (balance(net, DoublePole::standard_start(), false, kBalanceSteps) == kBalanceSteps) {
+        ++result.long_runs_passed;
+        const int score = generalisation_of(net);
+        result.generalisation = std::max(result.generalisation, score);
+        if (score >= 200) {
+          result.generalisation = score;
+          finish(genomes[champion], pop.evaluations() + static_cast<long long>(genomes.size()),
+                 gen + 1);
+          return result;
+        }
       }
     }
     pop.epoch();
