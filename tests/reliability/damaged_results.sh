@@ -66,6 +66,19 @@ from=$work/base
 case_ edited_experiment "experiment.json: /seed: cannot resume: the experiment differs" no \
   "sed -i 's/\"seed\": 11/\"seed\": 12/' experiment.json"
 
+# Results made before a parameter existed lack its key: they resume as if it had its default.
+cp -a "$work/base" "$work/older"
+/usr/bin/python3 -c '
+import json, sys
+path = sys.argv[1]
+document = json.load(open(path))
+del document["neat"]["population_stagnation_age"]
+json.dump(document, open(path, "w"), indent=2)' "$work/older/experiment.json"
+"$morphodev" run "$experiment" --out "$work/older" --resume "${quiet[@]}" >/dev/null
+"$compare_results" "$work/clean" "$work/older" || fail "older: the resumed run differs"
+case_ older_but_edited "experiment.json: /seed: cannot resume: the experiment differs" no \
+  "sed -i 's/\"seed\": 11/\"seed\": 12/; /population_stagnation_age/d' experiment.json"
+
 # A killed run may have written one generation past its checkpoint; that is not damage.
 cp -a "$work/base" "$work/one_ahead"
 cp "$work/base/$r/checkpoint.prev.json" "$work/one_ahead/$r/checkpoint.json"

@@ -16,6 +16,7 @@
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/fitness_cache.hpp"
 #include "morphodev/experiment/output_lock.hpp"
+#include "morphodev/experiment/results.hpp"
 #include "morphodev/experiment/stop_request.hpp"
 #include "morphodev/io/atomic_file.hpp"
 #include "morphodev/io/number_text.hpp"
@@ -242,8 +243,22 @@ void check_run_folders(const fs::path& out, const ExperimentConfig& config, bool
   if (!problems.empty()) throw InputError(problems);
 }
 
+/// The experiment.json of earlier results as this version writes it: a file made before a
+/// parameter existed lacks its key, and reading it fills the default (what that version did).
+/// Returns the file unchanged when it cannot be read so.
+nlohmann::json as_written_now(const fs::path& out, const nlohmann::json& previous,
+                              const PluginRegistry& plugins) {
+  try {
+    nlohmann::json upgraded = resolved_experiment(load_results_experiment(out, plugins), plugins);
+    if (!previous.contains("robot_model")) upgraded.erase("robot_model");
+    return upgraded;
+  } catch (const InputError&) {
+    return previous;
+  }
+}
+
 void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options,
-                    const ExperimentConfig& config) {
+                    const ExperimentConfig& config, const PluginRegistry& plugins) {
   const fs::path experiment_file = out / "experiment.json";
   bool exists = false;  // the lock file alone does not count
   if (fs::is_directory(out)) {
@@ -262,6 +277,7 @@ void prepare_output(const fs::path& out, const nlohmann::json& resolved, const R
     nlohmann::json previous = read_json_file(experiment_file);
     nlohmann::json current = resolved;
     if (!previous.contains("robot_model")) current.erase("robot_model");  // older results
+    if (previous != current) previous = as_written_now(out, previous, plugins);
     if (previous != current) {
       // Name the first difference: a hand edit, or a changed experiment file.
       const nlohmann::json first = nlohmann::json::diff(previous, current).at(0);
@@ -362,7 +378,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
       std::fprintf(stderr, "morphodev: %s: taking over a stale lock (%s, no longer running)\n",
                    (out / OutputLock::kFileName).string().c_str(), lock->stale_holder().c_str());
     }
-    prepare_output(out, resolved, options, config);
+    prepare_output(out, resolved, options, config, plugins);
   });
 
   const int threads = options.threads > 0
