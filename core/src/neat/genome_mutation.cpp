@@ -16,6 +16,16 @@ bool computes(const NeuronGene& n) {
   return n.type == NeuronType::hidden || n.type == NeuronType::output;
 }
 
+/// A new hidden neuron with the parameters' activation function and slope.
+NeuronGene hidden_neuron(int id, const NeatParameters& p) {
+  NeuronGene n;
+  n.id = id;
+  n.type = NeuronType::hidden;
+  n.activation = p.hidden_activation;
+  n.slope = p.activation_slope;
+  return n;
+}
+
 }  // namespace
 
 bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng) {
@@ -80,12 +90,7 @@ bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& inno
     } else {
       links_[index].enabled = false;
     }
-    NeuronGene n;
-    n.id = id;
-    n.type = NeuronType::hidden;
-    n.activation = p.hidden_activation;
-    n.slope = p.activation_slope;
-    add_neuron(n);
+    add_neuron(hidden_neuron(id, p));
     LinkGene in;
     in.from = old.from;
     in.to = id;
@@ -159,12 +164,7 @@ void Genome::add_hidden_layer(int count, const NeatParameters& p, InnovationData
     // Ids as if the first input -> first output link were split k times: the same in every genome.
     const int id = innovations.split_neuron(inputs.front(), outputs.front(),
                                             [this](int n) { return find_neuron(n) != nullptr; });
-    NeuronGene n;
-    n.id = id;
-    n.type = NeuronType::hidden;
-    n.activation = p.hidden_activation;
-    n.slope = p.activation_slope;
-    add_neuron(n);
+    add_neuron(hidden_neuron(id, p));
     auto link = [&](int from, int to) {
       LinkGene l;
       l.from = from;
