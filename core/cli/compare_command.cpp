@@ -18,11 +18,7 @@
 #include "commands.hpp"
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
-#include "morphodev/experiment/evaluator.hpp"
-#include "morphodev/experiment/results.hpp"
-#include "morphodev/neat/genome.hpp"
-#include "morphodev/neat/innovation_database.hpp"
-#include "morphodev/neat/rng.hpp"
+#include "morphodev/experiment/replay.hpp"
 #include "morphodev/plugin_registry.hpp"
 
 namespace morphodev::cli {
@@ -35,15 +31,6 @@ struct CompareOptions {
   std::uint64_t seed = 1;
   std::vector<std::string> champions;
   bool json = false;
-};
-
-/// One genome to compare, with the generation whose morphology it is evaluated on.
-struct Subject {
-  std::string label;
-  neat::Genome genome;
-  int generation = 0;
-  double recorded_fitness = 0.0;
-  bool has_recorded = false;
 };
 
 std::vector<std::string> split_names(const std::string& text) {
@@ -68,48 +55,25 @@ int compare(const CompareOptions& options) {
   const std::string notice = from_results || config.robot_embedded ? robot_notice(config) : "";
   if (!notice.empty()) std::cerr << "morphodev: " << notice << "\n";
   const Evaluator evaluator(config, plugins);
-  std::vector<std::shared_ptr<PhysicsBackend>> backends;
-  for (const std::string& name : names) {
-    const nlohmann::json params =
-        name == config.physics.plugin ? config.physics.params : nlohmann::json::object();
-    const nlohmann::json resolved =
-        plugins.resolve_parameters(PluginKind::kPhysics, name, params, "--physics", "/physics");
-    backends.push_back(plugins.create<PhysicsBackend>(name, resolved));
-  }
-  std::vector<Subject> subjects;
-  neat::InnovationDatabase innovations;
-  neat::Rng rng(options.seed);
-  const int outputs = static_cast<int>(evaluator.robot_at(config.generations).controlled.size());
-  for (int g = 0; g < options.genomes; ++g) {
-    subjects.push_back(Subject{"random-" + std::to_string(g + 1),
-                               neat::Genome::minimal(2, outputs, config.neat, innovations, rng),
-                               config.generations, 0.0, false});
-  }
+  const std::vector<std::shared_ptr<PhysicsBackend>> backends =
+      replay_backends(config, names, plugins);
+  std::vector<ReplaySubject> subjects = random_subjects(evaluator, options.genomes, options.seed);
   for (const std::string& file : options.champions) {
-    Champion champion = read_champion(file);
-    subjects.push_back(
-        Subject{file, std::move(champion.genome), champion.generation, champion.fitness, true});
+    subjects.push_back(champion_subject(read_champion(file)));
   }
   if (subjects.empty()) throw InputError("", "--genomes", "at least one genome or --champion");
-
-  std::vector<std::vector<EvaluationResult>> results(subjects.size());
-  std::vector<double> cpu_ms(backends.size(), 0.0);
-  for (size_t b = 0; b < backends.size(); ++b) {
-    const std::clock_t start = std::clock();
-    for (size_t s = 0; s < subjects.size(); ++s) {
-      const RobotInstance robot = evaluator.robot_at(subjects[s].generation);
-      results[s].push_back(evaluator.evaluate_with(*backends[b], subjects[s].genome, robot));
-    }
-    cpu_ms[b] = 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC /
-                static_cast<double>(subjects.size());
-  }
+  const BackendComparison comparison =
+      compare_backends(evaluator, names, backends, std::move(subjects));
+  const std::vector<ReplaySubject>& compared = comparison.subjects;
+  const std::vector<std::vector<EvaluationResult>>& results = comparison.results;
+  const std::vector<double>& cpu_ms = comparison.cpu_ms_per_evaluation;
 
   if (options.json) {
     nlohmann::json report{{"experiment", options.experiment}, {"backends", names}};
     for (size_t b = 0; b < names.size(); ++b) report["cpu_ms_per_evaluation"][names[b]] = cpu_ms[b];
-    for (size_t s = 0; s < subjects.size(); ++s) {
-      nlohmann::json row{{"genome", subjects[s].label}, {"generation", subjects[s].generation}};
-      if (subjects[s].has_recorded) row["recorded_fitness"] = subjects[s].recorded_fitness;
+    for (size_t s = 0; s < compared.size(); ++s) {
+      nlohmann::json row{{"genome", compared[s].label}, {"generation", compared[s].generation}};
+      if (compared[s].recorded_fitness) row["recorded_fitness"] = *compared[s].recorded_fitness;
       for (size_t b = 0; b < names.size(); ++b) {
         row["fitness"][names[b]] = results[s][b].fitness;
         row["sane"][names[b]] = results[s][b].sane;
@@ -119,15 +83,15 @@ int compare(const CompareOptions& options) {
     std::cout << report.dump(2) << '\n';
     return 0;
   }
-  std::printf("compare: experiment %s, %zu genomes\n", config.name.c_str(), subjects.size());
+  std::printf("compare: experiment %s, %zu genomes\n", config.name.c_str(), compared.size());
   std::printf("%-28s %10s", "genome", "recorded");
   for (const std::string& name : names) std::printf(" %16s", name.c_str());
   std::printf("\n");
-  for (size_t s = 0; s < subjects.size(); ++s) {
-    std::string label = subjects[s].label;
+  for (size_t s = 0; s < compared.size(); ++s) {
+    std::string label = compared[s].label;
     if (label.size() > 28) label = "..." + label.substr(label.size() - 25);
-    if (subjects[s].has_recorded) {
-      std::printf("%-28s %10.4f", label.c_str(), subjects[s].recorded_fitness);
+    if (compared[s].recorded_fitness) {
+      std::printf("%-28s %10.4f", label.c_str(), *compared[s].recorded_fitness);
     } else {
       std::printf("%-28s %10s", label.c_str(), "-");
     }

@@ -1,12 +1,10 @@
 #include <charconv>
-#include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
+#include <memory>
 
 #include "commands.hpp"
-#include "morphodev/experiment/evaluator.hpp"
-#include "morphodev/experiment/results.hpp"
+#include "morphodev/experiment/replay.hpp"
 #include "morphodev/experiment/trajectory.hpp"
 #include "morphodev/io/number_text.hpp"
 
@@ -61,64 +59,12 @@ MorphologyParameters parse_settings(const std::vector<std::string>& settings,
   return values;
 }
 
-/// Where the champions to evaluate come from, and under which experiment.
-struct Sources {
-  fs::path experiment_folder;
-  std::vector<fs::path> champion_files;
-};
-
-Sources find_sources(const EvaluateArguments& arguments) {
-  const fs::path source = arguments.source;
-  Sources sources;
-  if (fs::is_directory(source) && is_experiment_results(source)) {
-    sources.experiment_folder = source;
-    for (const fs::path& run : run_folders(source)) {
-      if (fs::exists(run / "champion.json")) sources.champion_files.push_back(run / "champion.json");
-    }
-  } else if (fs::is_directory(source) && fs::exists(source / "champion.json")) {
-    sources.experiment_folder = source.parent_path();
-    sources.champion_files.push_back(source / "champion.json");
-  } else if (fs::is_regular_file(source)) {
-    sources.experiment_folder = source.parent_path().parent_path();
-    sources.champion_files.push_back(source);
-    if (arguments.experiment.empty() && !is_experiment_results(sources.experiment_folder)) {
-      throw InputError(source.string(), "",
-                       "not inside a results folder: name the experiment to evaluate it under "
-                       "with --experiment FILE");
-    }
-  } else {
-    throw InputError(source.string(), "",
-                     "expected a results folder, a run folder or a champion/genome file");
-  }
-  if (sources.champion_files.empty()) {
-    throw InputError(source.string(), "", "no champion.json found");
-  }
-  return sources;
-}
-
-struct Timed {
-  EvaluationResult result;
-  double milliseconds = 0.0;
-};
-
-Timed timed_evaluation(const Evaluator& evaluator, const PhysicsBackend& physics,
-                       const Champion& champion, const RobotInstance& robot,
-                       EvaluationObserver* observer) {
-  const auto start = std::chrono::steady_clock::now();
-  Timed timed;
-  timed.result = evaluator.evaluate_with(physics, champion.genome, robot, observer);
-  timed.milliseconds =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return timed;
-}
-
 int evaluate(const EvaluateArguments& arguments) {
   const PluginRegistry& plugins = PluginRegistry::instance();
-  const Sources sources = find_sources(arguments);
-  const ExperimentConfig config =
-      arguments.experiment.empty()
-          ? load_results_experiment(sources.experiment_folder, plugins)
-          : load_experiment(arguments.experiment, plugins);
+  const ChampionSources sources = find_champions(arguments.source, !arguments.experiment.empty());
+  const ExperimentConfig config = arguments.experiment.empty()
+                                      ? load_results_experiment(sources.experiment_folder, plugins)
+                                      : load_experiment(arguments.experiment, plugins);
   const std::string notice =
       arguments.experiment.empty() || config.robot_embedded ? robot_notice(config) : "";
   if (!notice.empty()) std::cerr << "morphodev: " << notice << "\n";
@@ -127,15 +73,8 @@ int evaluate(const EvaluateArguments& arguments) {
 
   std::vector<std::string> backends = arguments.physics;
   if (backends.empty()) backends.push_back(config.physics.plugin);
-  std::vector<std::shared_ptr<PhysicsBackend>> physics;
-  for (size_t i = 0; i < backends.size(); ++i) {
-    const nlohmann::json params =
-        backends[i] == config.physics.plugin
-            ? config.physics.params
-            : plugins.resolve_parameters(PluginKind::kPhysics, backends[i], nlohmann::json::object(),
-                                         "--physics", "/physics");
-    physics.push_back(plugins.create<PhysicsBackend>(backends[i], params));
-  }
+  const std::vector<std::shared_ptr<PhysicsBackend>> physics =
+      replay_backends(config, backends, plugins);
   if (!arguments.trajectory.empty() && sources.champion_files.size() != 1) {
     throw InputError("", "--trajectory", "a trajectory needs exactly one champion to evaluate");
   }
@@ -153,26 +92,19 @@ int evaluate(const EvaluateArguments& arguments) {
   bool all_match = true;
   for (const fs::path& file : sources.champion_files) {
     const Champion champion = read_champion(file);
-    const int generation = arguments.generation >= 0 ? arguments.generation : champion.generation;
-    MorphologyParameters morphology = evaluator.morphology_at(generation);
-    for (const auto& [name, value] : overrides) morphology[name] = value;
-    const RobotInstance robot = evaluator.robot_for(morphology);
-    std::printf("%-40s %6d %12.6f", file.string().c_str(), generation, champion.fitness);
-    for (size_t i = 0; i < physics.size(); ++i) {
-      std::unique_ptr<TrajectoryWriter> writer;
-      if (!arguments.trajectory.empty() && i == 0) {
-        writer = std::make_unique<TrajectoryWriter>(arguments.trajectory);
-      }
-      const Timed timed = timed_evaluation(evaluator, *physics[i], champion, robot, writer.get());
-      std::printf(" %16.6f %9.2f", timed.result.fitness, timed.milliseconds);
-      if (!timed.result.sane) std::printf(" (blew up)");
-      const bool recorded_backend = backends[i] == config.physics.plugin;
-      if (recorded_backend && arguments.generation < 0 && overrides.empty() && champion.run > 0 &&
-          timed.result.fitness != champion.fitness) {
-        all_match = false;
-      }
+    std::unique_ptr<TrajectoryWriter> writer;
+    if (!arguments.trajectory.empty()) {
+      writer = std::make_unique<TrajectoryWriter>(arguments.trajectory);
+    }
+    const ChampionReplay done = replay_champion(evaluator, backends, physics, champion,
+                                                arguments.generation, overrides, writer.get());
+    std::printf("%-40s %6d %12.6f", file.string().c_str(), done.generation, champion.fitness);
+    for (const Replay& replayed : done.replays) {
+      std::printf(" %16.6f %9.2f", replayed.result.fitness, replayed.wall_ms);
+      if (!replayed.result.sane) std::printf(" (blew up)");
     }
     std::printf("\n");
+    all_match = all_match && done.reproduced;
   }
   if (!all_match) {
     std::cerr << "morphodev: a re-evaluated fitness differs from the recorded one\n";
@@ -187,7 +119,8 @@ int evaluate(const EvaluateArguments& arguments) {
 void add_evaluate_command(CLI::App& app, Action& action) {
   auto arguments = std::make_shared<EvaluateArguments>();
   CLI::App* command = app.add_subcommand(
-      "evaluate", "Re-run saved champions: check their fitness, compare backends, write a trajectory");
+      "evaluate",
+      "Re-run saved champions: check their fitness, compare backends, write a trajectory");
   command
       ->add_option("source", arguments->source,
                    "An experiment's results folder, a run folder, or a champion/genome file")
@@ -198,8 +131,9 @@ void add_evaluate_command(CLI::App& app, Action& action) {
                       "Use this generation's morphology (default: the champion's)");
   command->add_option("--trajectory", arguments->trajectory,
                       "Write time and pose of every body to this CSV");
-  command->add_option("--physics", arguments->physics,
-                      "Physics backends to evaluate on, comma-separated (default: the experiment's)")
+  command
+      ->add_option("--physics", arguments->physics,
+                   "Physics backends to evaluate on, comma-separated (default: the experiment's)")
       ->delimiter(',');
   command->add_option("--set", arguments->settings,
                       "Morphology parameter NAME=VALUE overriding the development strategy's "
