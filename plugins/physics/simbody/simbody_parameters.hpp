@@ -1,7 +1,8 @@
 #pragma once
 
 /// @file
-/// Parameters of the physics.simbody plugin: their JSON Schema and their typed form.
+/// Parameters of the physics.simbody plugin: their JSON Schema (the one statement of names,
+/// ranges and defaults), their typed form, and the one list tying each field to its key.
 
 #include <string>
 
@@ -30,53 +31,99 @@ enum class ContactModel { kHuntCrossley, kSmoothSphereHalfSpace };
 /// Where contact spheres sit on each ground-colliding box.
 enum class ContactSpheres { kBottomCorners, kAllCorners };
 
-/// The plugin parameters, typed.
+/// Schema names of IntegratorKind (nlohmann's enum mapping; the schema's enum lists the same).
+NLOHMANN_JSON_SERIALIZE_ENUM(IntegratorKind,
+                             {{IntegratorKind::kLinearlyImplicitEuler, "linearly_implicit_euler"},
+                              {IntegratorKind::kSemiExplicitEuler, "semi_explicit_euler"},
+                              {IntegratorKind::kSemiExplicitEuler2, "semi_explicit_euler2"},
+                              {IntegratorKind::kRungeKutta2, "runge_kutta_2"},
+                              {IntegratorKind::kRungeKutta3, "runge_kutta_3"},
+                              {IntegratorKind::kRungeKuttaMerson, "runge_kutta_merson"},
+                              {IntegratorKind::kVerlet, "verlet"},
+                              {IntegratorKind::kExplicitEuler, "explicit_euler"}})
+
+/// Schema names of ContactModel.
+NLOHMANN_JSON_SERIALIZE_ENUM(ContactModel,
+                             {{ContactModel::kHuntCrossley, "hunt_crossley"},
+                              {ContactModel::kSmoothSphereHalfSpace, "smooth_sphere_half_space"}})
+
+/// Schema names of ContactSpheres.
+NLOHMANN_JSON_SERIALIZE_ENUM(ContactSpheres, {{ContactSpheres::kBottomCorners, "bottom_corners"},
+                                              {ContactSpheres::kAllCorners, "all_corners"}})
+
+/// The plugin parameters, typed. No defaults here: they come from the schema (parse_parameters).
 struct SimbodyParameters {
   /// Integrator used for every sub-step.
-  IntegratorKind integrator = IntegratorKind::kLinearlyImplicitEuler;
+  IntegratorKind integrator{};
   /// Fixed sub-steps per physics step (ignored with error control).
-  int substeps = 1;
+  int substeps{};
   /// Let the integrator choose its steps to meet `accuracy` instead of fixed sub-steps.
-  bool error_control = false;
+  bool error_control{};
   /// Relative accuracy with error control.
-  double accuracy = 1e-3;
+  double accuracy{};
   /// Merge bodies joined by locked joints into one Simbody body (else Weld mobilizers).
-  bool merge_locked_joints = true;
+  bool merge_locked_joints{};
   /// Contact force element.
-  ContactModel contact_model = ContactModel::kHuntCrossley;
+  ContactModel contact_model{};
   /// Contact sphere placement.
-  ContactSpheres contact_spheres = ContactSpheres::kBottomCorners;
+  ContactSpheres contact_spheres{};
   /// Radius of each contact sphere in m.
-  double contact_sphere_radius = 0.002;
+  double contact_sphere_radius{};
   /// Plane-strain modulus of the contact in N/m^2.
-  double stiffness = 1e8;
+  double stiffness{};
   /// Hunt-Crossley dissipation in s/m.
-  double dissipation = 1.0;
+  double dissipation{};
   /// Coulomb friction coefficient (static and dynamic).
-  double friction = 1.0;
+  double friction{};
   /// Viscous friction coefficient in s/m.
-  double viscous_friction = 0.0;
+  double viscous_friction{};
   /// Slip speed in m/s below which friction is proportional to slip speed.
-  double transition_velocity = 0.001;
+  double transition_velocity{};
   /// Sharpness (1/m) of the tanh that switches the Hertz force on at zero penetration.
-  double hertz_smoothing = 1e5;
+  double hertz_smoothing{};
   /// Sharpness (s/m) of the tanh that cuts the Hunt-Crossley force when it would pull.
-  double hunt_crossley_smoothing = 50.0;
+  double hunt_crossley_smoothing{};
   /// Regularising constant inside the Hertz force's square root, in m^2.
-  double constant_contact_force = 1e-12;
+  double constant_contact_force{};
   /// Stiffness of the joint limit stops in N m/rad (or N/m).
-  double limit_stiffness = 1e5;
+  double limit_stiffness{};
   /// Dissipation of the joint limit stops in s/rad (or s/m).
-  double limit_dissipation = 1.0;
+  double limit_dissipation{};
   /// Servo velocity gain k_v in N m s/rad: torque = clamp(k_v * speed error, +-max_effort).
-  double servo_velocity_gain = 10.0;
+  double servo_velocity_gain{};
   /// Servo velocity gain of prismatic joints in N s/m (a held leg extension under 10 N sags
   /// 10 / (k_v gain) m: 50 um at gain 20 1/s).
-  double servo_velocity_gain_linear = 1e4;
+  double servo_velocity_gain_linear{};
 };
 
-/// Reads validated parameters (defaults already filled in); missing keys keep the defaults.
-/// @throws std::invalid_argument when a value is out of range.
+/// Visits every field with its key: visit("integrator", p.integrator), ... (the one field list).
+template <typename P, typename Visitor>
+void for_each_field(P& p, Visitor&& visit) {
+  visit("integrator", p.integrator);
+  visit("substeps", p.substeps);
+  visit("error_control", p.error_control);
+  visit("accuracy", p.accuracy);
+  visit("merge_locked_joints", p.merge_locked_joints);
+  visit("contact_model", p.contact_model);
+  visit("contact_spheres", p.contact_spheres);
+  visit("contact_sphere_radius", p.contact_sphere_radius);
+  visit("stiffness", p.stiffness);
+  visit("dissipation", p.dissipation);
+  visit("friction", p.friction);
+  visit("viscous_friction", p.viscous_friction);
+  visit("transition_velocity", p.transition_velocity);
+  visit("hertz_smoothing", p.hertz_smoothing);
+  visit("hunt_crossley_smoothing", p.hunt_crossley_smoothing);
+  visit("constant_contact_force", p.constant_contact_force);
+  visit("limit_stiffness", p.limit_stiffness);
+  visit("limit_dissipation", p.limit_dissipation);
+  visit("servo_velocity_gain", p.servo_velocity_gain);
+  visit("servo_velocity_gain_linear", p.servo_velocity_gain_linear);
+}
+
+/// Reads parameters that the registry validated; a missing key takes the schema's default
+/// (parse_parameters({}) gives the defaults). Ranges are the schema's and not checked again.
+/// @throws nlohmann::json::exception when a value has another type.
 SimbodyParameters parse_parameters(const nlohmann::json& params);
 
 }  // namespace morphodev::simbody

@@ -6,11 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "morphodev/errors.hpp"
+#include "morphodev/io/json_schema.hpp"
 #include "quadruped_fixture.hpp"
 #include "simbody_backend.hpp"
 #include "simbody_parameters.hpp"
 
-using morphodev::InputError;
 using morphodev::Observation;
 using morphodev::PhysicsSettings;
 using morphodev::RobotInstance;
@@ -34,35 +34,49 @@ Observation gait(const nlohmann::json& params, int control_steps) {
   return sim->observe();
 }
 
+// The pointer of the first problem the registry's check (the plugin's schema) finds.
 std::string pointer_of(const nlohmann::json& params) {
-  try {
-    const SimbodyBackend backend(params);
-    (void)backend;
-  } catch (const InputError& e) {
-    return e.problems().at(0).pointer;
-  }
-  return "(accepted)";
+  const nlohmann::json schema = nlohmann::json::parse(morphodev::simbody::kParametersSchema);
+  const auto problems = morphodev::validate_json(params, schema, "", "");
+  return problems.empty() ? "(accepted)" : problems.at(0).pointer;
 }
 
 }  // namespace
 
-TEST_CASE("the schema's defaults are the typed defaults", "[simbody][parameters]") {
+TEST_CASE("simbody parameters: the field list reads every schema property, defaults from the schema",
+          "[simbody][parameters]") {
   const nlohmann::json schema = nlohmann::json::parse(morphodev::simbody::kParametersSchema);
+  CHECK(schema.at("additionalProperties") == false);
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& item : schema.at("properties").items()) {
     REQUIRE(item.value().contains("default"));
     defaults[item.key()] = item.value().at("default");
   }
-  CHECK(schema.at("additionalProperties") == false);
-  const auto from_schema = morphodev::simbody::parse_parameters(defaults);
-  const auto typed = morphodev::simbody::SimbodyParameters{};
-  CHECK(from_schema.stiffness == typed.stiffness);
-  CHECK(from_schema.friction == typed.friction);
-  CHECK(from_schema.transition_velocity == typed.transition_velocity);
-  CHECK(from_schema.servo_velocity_gain == typed.servo_velocity_gain);
-  CHECK(from_schema.limit_stiffness == typed.limit_stiffness);
-  CHECK(from_schema.substeps == typed.substeps);
-  CHECK(from_schema.integrator == typed.integrator);
+  // parse_parameters({}) takes every value from the schema: each field reads back as its default.
+  auto p = morphodev::simbody::parse_parameters(nlohmann::json::object());
+  size_t listed = 0;
+  morphodev::simbody::for_each_field(p, [&](const char* key, auto& field) {
+    INFO(key);
+    REQUIRE(defaults.contains(key));
+    CHECK(nlohmann::json(field) == defaults.at(key));
+    ++listed;
+  });
+  CHECK(listed == defaults.size());  // every key has its field
+}
+
+TEST_CASE("simbody parameters: every enum name of the schema reads as its own value",
+          "[simbody][parameters]") {
+  const nlohmann::json schema = nlohmann::json::parse(morphodev::simbody::kParametersSchema);
+  for (const char* key : {"integrator", "contact_model", "contact_spheres"}) {
+    for (const nlohmann::json& name : schema.at("properties").at(key).at("enum")) {
+      INFO(key << " = " << name);
+      auto p = morphodev::simbody::parse_parameters({{key, name}});
+      morphodev::simbody::for_each_field(p, [&](const char* field_key, auto& field) {
+        if (std::string(field_key) == key) CHECK(nlohmann::json(field) == name);
+      });
+    }
+  }
+  CHECK(morphodev::simbody::parse_parameters({{"substeps", 4}}).substeps == 4);
 }
 
 TEST_CASE("bad parameters are refused with the pointer of the bad value", "[simbody][parameters]") {
