@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "morphodev/development.hpp"
+#include "morphodev/plugin_parameters.hpp"
 #include "morphodev/plugin_registry.hpp"
 
 namespace morphodev::testing {
@@ -33,6 +34,37 @@ template <typename Interface>
 std::shared_ptr<Interface> make(const std::string& name, const nlohmann::json& params) {
   return build_plugins().create<Interface>(name,
                                            resolve(PluginKindOf<Interface>::value, name, params));
+}
+
+/// Where a plugin's field list and its schema disagree, empty when they agree: read from the
+/// parameters the registry completes from {} (the schema's defaults), each field listed by
+/// for_each_field(p, visit) must hold its key's schema default, and every schema property
+/// must have a field.
+template <typename P>
+std::string field_list_mismatches(const std::string& name) {
+  const PluginInfo* info = build_plugins().find(name);
+  if (info == nullptr) return "no plugin " + name;
+  const nlohmann::json resolved = resolve(info->kind, name, nlohmann::json::object());
+  P p;
+  read_fields(resolved, p);
+  std::string mismatches;
+  std::size_t listed = 0;
+  for_each_field(p, [&](const char* key, auto& field) {
+    ++listed;
+    const auto property = info->parameters_schema.at("properties").find(key);
+    if (property == info->parameters_schema.at("properties").end()) {
+      mismatches += std::string(" field ") + key + " is not in the schema;";
+    } else if (!property->contains("default") || nlohmann::json(field) != property->at("default")) {
+      mismatches += std::string(" field ") + key + " = " + nlohmann::json(field).dump() +
+                    " is not the schema's default;";
+    }
+  });
+  if (listed != info->parameters_schema.at("properties").size()) {
+    mismatches += " the schema has " +
+                  std::to_string(info->parameters_schema.at("properties").size()) +
+                  " properties, the field list " + std::to_string(listed) + ";";
+  }
+  return mismatches;
 }
 
 /// A development strategy's morphology at a generation of a 300-generation run.

@@ -6,13 +6,13 @@
 /// development.motion_range).
 
 #include <algorithm>
-#include <cmath>
-#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "morphodev/development.hpp"
+#include "morphodev/plugin_parameters.hpp"
 
 namespace morphodev {
 
@@ -36,58 +36,37 @@ struct LinearSchedule {
   }
 };
 
-/// Reads "start", "end" and "generations" from a plugin's parameters, each optional (the given
-/// defaults fill what is missing).
-/// @throws std::invalid_argument naming the JSON pointer when a value has the wrong type, is
-/// not finite, or generations is negative.
-inline LinearSchedule read_linear_schedule(const nlohmann::json& params,
-                                           const LinearSchedule& defaults) {
-  if (!params.is_object()) throw std::invalid_argument("/: expected an object of parameters");
-  LinearSchedule schedule = defaults;
-  const auto read_number = [&params](const char* key, double& value) {
-    const auto it = params.find(key);
-    if (it == params.end()) return;
-    if (!it->is_number() || !std::isfinite(it->get<double>())) {
-      throw std::invalid_argument(std::string("/") + key + ": expected a finite number");
-    }
-    value = it->get<double>();
-  };
-  read_number("start", schedule.start);
-  read_number("end", schedule.end);
-  const auto it = params.find("generations");
-  if (it != params.end()) {
-    const double n = it->is_number() ? it->get<double>() : -1.0;
-    if (!(n >= 0.0 && n <= 1e9 && std::floor(n) == n)) {
-      throw std::invalid_argument("/generations: expected an integer >= 0");
-    }
-    schedule.generations = static_cast<int>(n);
-  }
-  return schedule;
-}
+/// The parameters of a LinearDevelopment plugin: the morphology parameter it drives and its
+/// schedule. No defaults here: each plugin's schema states them and the registry fills them in.
+struct LinearDevelopmentParameters {
+  /// Name of the morphology parameter ("parameter").
+  std::string parameter;
+  /// Its schedule ("start", "end", "generations").
+  LinearSchedule schedule;
+};
 
-/// Reads the name of the morphology parameter a schedule drives ("parameter"), or the default.
-/// @throws std::invalid_argument when it is present but not a non-empty string.
-inline std::string read_parameter_name(const nlohmann::json& params, const std::string& fallback) {
-  const auto it = params.find("parameter");
-  if (it == params.end()) return fallback;
-  if (!it->is_string() || it->get<std::string>().empty()) {
-    throw std::invalid_argument(
-        "/parameter: expected the non-empty name of a morphology parameter");
-  }
-  return it->get<std::string>();
+/// Visits every field with its key (the one field list of LinearDevelopmentParameters).
+template <typename Visitor>
+void for_each_field(LinearDevelopmentParameters& p, Visitor&& visit) {
+  visit("parameter", p.parameter);
+  visit("start", p.schedule.start);
+  visit("end", p.schedule.end);
+  visit("generations", p.schedule.generations);
 }
 
 /// A development strategy that drives one named morphology parameter along a LinearSchedule,
 /// read from the plugin parameters "parameter", "start", "end" and "generations". A plugin
-/// derives from it and passes its own defaults.
+/// derives from it; its schema states the names' types, ranges and defaults.
 class LinearDevelopment : public DevelopmentStrategy {
  public:
-  /// Reads the parameters; missing ones take the given defaults.
-  /// @throws std::invalid_argument naming the JSON pointer of a bad value.
-  LinearDevelopment(const nlohmann::json& params, const std::string& default_parameter,
-                    const LinearSchedule& default_schedule)
-      : parameter_(read_parameter_name(params, default_parameter)),
-        schedule_(read_linear_schedule(params, default_schedule)) {}
+  /// Reads parameters the registry validated and completed with the schema's defaults.
+  /// @throws nlohmann::json::exception when a key is missing or has another type.
+  explicit LinearDevelopment(const nlohmann::json& resolved) {
+    LinearDevelopmentParameters p;
+    read_fields(resolved, p);
+    parameter_ = std::move(p.parameter);
+    schedule_ = p.schedule;
+  }
 
   /// {parameter: schedule(generation)}.
   MorphologyParameters at(const DevelopmentClock& clock) const override {

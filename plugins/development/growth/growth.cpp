@@ -32,6 +32,7 @@ constexpr const char* kGrowthSchema = R"json({
     "generations": {
       "type": "integer",
       "minimum": 0,
+      "maximum": 1000000000,
       "default": 60,
       "description": "N, the generation at which the end value is reached (0: end from the start)"
     }
@@ -41,8 +42,7 @@ constexpr const char* kGrowthSchema = R"json({
 /// value(g) = start + (end - start) * min(g / N, 1) for one named morphology parameter.
 class Growth final : public morphodev::LinearDevelopment {
  public:
-  explicit Growth(const nlohmann::json& params)
-      : LinearDevelopment(params, "leg_extension", {0.0, 0.075, 60}) {}
+  using LinearDevelopment::LinearDevelopment;
 };
 
 }  // namespace

@@ -33,6 +33,7 @@ constexpr const char* kMotionRangeSchema = R"json({
     "generations": {
       "type": "integer",
       "minimum": 0,
+      "maximum": 1000000000,
       "default": 60,
       "description": "N, the generation at which the end value is reached (0: end from the start)"
     }
@@ -42,8 +43,7 @@ constexpr const char* kMotionRangeSchema = R"json({
 /// value(g) = start + (end - start) * min(g / N, 1) for one named morphology parameter.
 class MotionRange final : public morphodev::LinearDevelopment {
  public:
-  explicit MotionRange(const nlohmann::json& params)
-      : LinearDevelopment(params, "motion_range_scale", {0.5, 1.0, 60}) {}
+  using LinearDevelopment::LinearDevelopment;
 };
 
 }  // namespace

@@ -2,10 +2,11 @@
 /// development.none: no development, the final morphology from generation 0. The robot file's
 /// defaults are the final morphology; `values` can pin named parameters to fixed values.
 
-#include <cmath>
-#include <stdexcept>
+#include <utility>
 
 #include "morphodev/plugin.hpp"
+#include "morphodev/plugin_parameters.hpp"
+#include "none_parameters.hpp"
 
 namespace {
 
@@ -27,31 +28,18 @@ constexpr const char* kNoneSchema = R"json({
 /// The same morphology at every developmental time.
 class NoDevelopment final : public morphodev::DevelopmentStrategy {
  public:
-  explicit NoDevelopment(const nlohmann::json& params) : values_(read_values(params)) {}
+  /// From parameters the registry validated and completed with the schema's defaults.
+  explicit NoDevelopment(const nlohmann::json& resolved) {
+    morphodev::none::NoneParameters p;
+    morphodev::read_fields(resolved, p);
+    values_ = std::move(p.values);
+  }
 
   morphodev::MorphologyParameters at(const morphodev::DevelopmentClock& /*clock*/) const override {
     return values_;
   }
 
  private:
-  static morphodev::MorphologyParameters read_values(const nlohmann::json& params) {
-    if (!params.is_object()) throw std::invalid_argument("/: expected an object of parameters");
-    morphodev::MorphologyParameters values;
-    const auto it = params.find("values");
-    if (it == params.end()) return values;
-    if (!it->is_object()) {
-      throw std::invalid_argument("/values: expected an object of parameter name -> number");
-    }
-    for (const auto& [name, value] : it->items()) {
-      if (!value.is_number() || !std::isfinite(value.get<double>())) {
-        const nlohmann::json::json_pointer pointer = nlohmann::json::json_pointer("/values") / name;
-        throw std::invalid_argument(pointer.to_string() + ": expected a finite number");
-      }
-      values[name] = value.get<double>();
-    }
-    return values;
-  }
-
   morphodev::MorphologyParameters values_;
 };
 

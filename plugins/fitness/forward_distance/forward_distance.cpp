@@ -8,7 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "forward_distance_parameters.hpp"
 #include "morphodev/plugin.hpp"
+#include "morphodev/plugin_parameters.hpp"
 
 namespace {
 
@@ -35,13 +37,26 @@ constexpr const char* kForwardDistanceSchema = R"json({
   }
 })json";
 
-enum class Mode { kDisplacement, kFinalCoordinate };
+using morphodev::forward_distance::ForwardDistanceParameters;
+using morphodev::forward_distance::Mode;
+
+/// Parameters the registry validated and completed, with the axis normalised.
+/// @throws std::invalid_argument for a zero axis (a rule the schema cannot state).
+ForwardDistanceParameters read_parameters(const nlohmann::json& resolved) {
+  ForwardDistanceParameters p;
+  morphodev::read_fields(resolved, p);
+  const double norm =
+      std::sqrt(p.axis[0] * p.axis[0] + p.axis[1] * p.axis[1] + p.axis[2] * p.axis[2]);
+  if (!(norm > 1e-12)) throw std::invalid_argument("/axis: expected a non-zero vector");
+  for (double& c : p.axis) c /= norm;
+  return p;
+}
 
 /// Projects the robot's tracked point on a unit axis.
 class ForwardDistance final : public morphodev::FitnessFunction {
  public:
-  explicit ForwardDistance(const nlohmann::json& params)
-      : axis_(read_axis(params)), mode_(read_mode(params)) {}
+  explicit ForwardDistance(const nlohmann::json& resolved)
+      : ForwardDistance(read_parameters(resolved)) {}
 
   void reset(const morphodev::RobotInstance& robot, const morphodev::Observation& first) override {
     const int body = robot.tracked_point.body;
@@ -72,34 +87,7 @@ class ForwardDistance final : public morphodev::FitnessFunction {
   }
 
  private:
-  static morphodev::Vec3 read_axis(const nlohmann::json& params) {
-    if (!params.is_object()) throw std::invalid_argument("/: expected an object of parameters");
-    const auto it = params.find("axis");
-    if (it == params.end()) return {1.0, 0.0, 0.0};
-    if (!it->is_array() || it->size() != 3) {
-      throw std::invalid_argument("/axis: expected an array of 3 numbers");
-    }
-    morphodev::Vec3 axis{};
-    for (std::size_t i = 0; i < 3; ++i) {
-      const nlohmann::json& c = (*it)[i];
-      if (!c.is_number() || !std::isfinite(c.get<double>())) {
-        throw std::invalid_argument("/axis/" + std::to_string(i) + ": expected a finite number");
-      }
-      axis[i] = c.get<double>();
-    }
-    const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-    if (!(norm > 1e-12)) throw std::invalid_argument("/axis: expected a non-zero vector");
-    for (double& c : axis) c /= norm;
-    return axis;
-  }
-
-  static Mode read_mode(const nlohmann::json& params) {
-    const auto it = params.find("mode");
-    if (it == params.end()) return Mode::kDisplacement;
-    if (it->is_string() && *it == "displacement") return Mode::kDisplacement;
-    if (it->is_string() && *it == "final_coordinate") return Mode::kFinalCoordinate;
-    throw std::invalid_argument("/mode: expected \"displacement\" or \"final_coordinate\"");
-  }
+  explicit ForwardDistance(const ForwardDistanceParameters& p) : axis_(p.axis), mode_(p.mode) {}
 
   double project(const morphodev::Observation& observation) const {
     const morphodev::Vec3 p = morphodev::world_point(observation, point_);

@@ -6,6 +6,7 @@
 
 #include "morphodev/development.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "morphodev/schedule.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {
@@ -113,12 +114,18 @@ TEST_CASE("development.growth rejects a negative or fractional number of generat
   }
 }
 
-TEST_CASE("development.growth refuses bad parameters that skipped validation") {
-  // create() without resolve_parameters(): the plugin itself still checks what it reads.
+TEST_CASE("development.growth refuses bad parameters given to create() directly") {
+  // create() without resolve_parameters(): the registry checks the schema there too.
   CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"generations", -3}}),
                     Catch::Contains("/generations"));
   CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"start", "zero"}}),
                     Catch::Contains("/start"));
   CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"parameter", ""}}),
                     Catch::Contains("/parameter"));
+}
+
+TEST_CASE(
+    "development.growth reads every schema key from one field list, defaults from the schema") {
+  CHECK(morphodev::testing::field_list_mismatches<morphodev::LinearDevelopmentParameters>(kName) ==
+        "");
 }

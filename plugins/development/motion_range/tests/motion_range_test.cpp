@@ -6,6 +6,7 @@
 
 #include "morphodev/development.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "morphodev/schedule.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {
@@ -112,4 +113,11 @@ TEST_CASE("development.motion_range rejects a negative or fractional number of g
       CHECK(mentions(e, "/development/params/generations", ""));
     }
   }
+}
+
+TEST_CASE(
+    "development.motion_range reads every schema key from one field list, defaults from the "
+    "schema") {
+  CHECK(morphodev::testing::field_list_mismatches<morphodev::LinearDevelopmentParameters>(kName) ==
+        "");
 }

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "../none_parameters.hpp"
 #include "morphodev/development.hpp"
 #include "morphodev/plugin_registry.hpp"
 #include "plugin_test_support.hpp"
@@ -77,11 +78,15 @@ TEST_CASE("development.none rejects a pinned value that is not a number") {
   }
 }
 
-TEST_CASE("development.none refuses bad values that skipped validation") {
-  // create() without resolve_parameters(): the plugin itself still checks what it reads.
+TEST_CASE("development.none refuses bad values given to create() directly") {
+  // create() without resolve_parameters(): the registry checks the schema there too.
   CHECK_THROWS_WITH(
       registry().create<DevelopmentStrategy>(kName, {{"values", {{"leg_extension", "long"}}}}),
       Catch::Contains("/values/leg_extension"));
   CHECK_THROWS_WITH(registry().create<DevelopmentStrategy>(kName, {{"values", 3}}),
                     Catch::Contains("/values"));
+}
+
+TEST_CASE("development.none reads every schema key from one field list, defaults from the schema") {
+  CHECK(morphodev::testing::field_list_mismatches<morphodev::none::NoneParameters>(kName) == "");
 }

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "../forward_distance_parameters.hpp"
 #include "morphodev/fitness.hpp"
 #include "morphodev/plugin_registry.hpp"
 #include "plugin_test_support.hpp"
@@ -161,4 +162,11 @@ TEST_CASE("fitness.forward_distance rejects an unknown key and an unknown mode w
              Catch::StartsWith("/fitness/params") && Catch::Contains("axes"));
   CHECK_THAT(pointer_of({{"mode", "furthest"}}), Catch::StartsWith("/fitness/params/mode"));
   CHECK_THAT(pointer_of({{"axis", {1, 0}}}), Catch::StartsWith("/fitness/params/axis"));
+}
+
+TEST_CASE(
+    "fitness.forward_distance reads every schema key from one field list, defaults from the "
+    "schema") {
+  CHECK(morphodev::testing::field_list_mismatches<
+            morphodev::forward_distance::ForwardDistanceParameters>(kName) == "");
 }

@@ -43,8 +43,9 @@ std::string pointer_of(const nlohmann::json& params) {
 
 }  // namespace
 
-TEST_CASE("simbody parameters: the field list reads every schema property, defaults from the schema",
-          "[simbody][parameters]") {
+TEST_CASE(
+    "simbody parameters: the field list reads every schema property, defaults from the schema",
+    "[simbody][parameters]") {
   const nlohmann::json schema = nlohmann::json::parse(morphodev::simbody::kParametersSchema);
   CHECK(schema.at("additionalProperties") == false);
   nlohmann::json defaults = nlohmann::json::object();
