@@ -160,6 +160,47 @@ TEST_CASE("neat 2002: the profile and the ablations") {
 
 namespace {
 
+/// How often add-neuron split each link of a minimal 3-input genome (two inputs and the bias
+/// into one output), over 2,000 independent mutations; key -1 counts the failed ones.
+std::map<int, int> split_counts(int split_oldest_below) {
+  NeatParameters p;
+  p.split_bias_links = false;
+  p.erase_split_link = false;
+  p.split_oldest_below = split_oldest_below;
+  std::map<int, int> counts;
+  for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
+    InnovationDatabase db(4);
+    Rng rng(seed);
+    Genome g = Genome::minimal(3, 1, p, db, rng);
+    if (!g.mutate_add_neuron(p, db, rng)) ++counts[-1];
+    for (const LinkGene& l : g.links()) {
+      if (!l.enabled) ++counts[l.from];
+    }
+  }
+  return counts;
+}
+
+}  // namespace
+
+TEST_CASE("neat 2002: split_oldest_below makes small genomes split their oldest link") {
+  // Inputs 0 and 1, bias 2: the bias link is never split; input 0's link is the oldest.
+  const std::map<int, int> uniform = split_counts(0);
+  const std::map<int, int> oldest = split_counts(15);
+  REQUIRE(uniform.count(2) == 0);
+  REQUIRE(oldest.count(2) == 0);
+  // Uniform: about half each, never failing. Oldest first: 0.7 for the first link, 0.3 x 0.7
+  // for the second, and no split when the walk passes both (0.09), as in NEAT's code.
+  REQUIRE(uniform.count(-1) == 0);
+  REQUIRE(std::abs(uniform.at(0) / 2000.0 - 0.5) < 0.05);
+  REQUIRE(std::abs(oldest.at(0) / 2000.0 - 0.7) < 0.05);
+  REQUIRE(std::abs(oldest.at(1) / 2000.0 - 0.21) < 0.05);
+  REQUIRE(std::abs(oldest.at(-1) / 2000.0 - 0.09) < 0.03);
+  // Genomes of 15 links or more choose uniformly again.
+  REQUIRE(split_counts(3) == uniform);
+}
+
+namespace {
+
 /// A population of many species (weights alone tell them apart) whose structure grows.
 NeatParameters many_species(int stagnation_age) {
   NeatParameters p;

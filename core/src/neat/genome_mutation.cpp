@@ -76,13 +76,27 @@ bool Genome::mutate_remove_link(Rng& rng) {
 
 bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& innovations, Rng& rng) {
   if (num_links() == 0) return false;
+  auto splittable = [&](const LinkGene& l) {
+    if (!l.enabled) return false;
+    if (l.from == l.to && !p.split_looped_recurrent) return false;
+    if (l.recurrent && l.from != l.to && !p.split_recurrent) return false;
+    return p.split_bias_links || find_neuron(l.from)->type != NeuronType::bias;
+  };
+  // Small genomes: the oldest links first, so splits do not chain on the newest link.
+  const bool oldest_first = links_.size() < static_cast<std::size_t>(p.split_oldest_below);
   for (int attempt = 0; attempt < p.neuron_tries; ++attempt) {
-    const std::size_t index = rng.below(links_.size());
+    std::size_t index = oldest_first ? links_.size() : rng.below(links_.size());
+    if (oldest_first) {
+      for (std::size_t k = 0; k < links_.size(); ++k) {
+        if (splittable(links_[k]) && rng.chance(0.7)) {
+          index = k;
+          break;
+        }
+      }
+      if (index == links_.size()) return false;
+    }
     const LinkGene old = links_[index];
-    if (!old.enabled) continue;
-    if (old.from == old.to && !p.split_looped_recurrent) continue;
-    if (old.recurrent && old.from != old.to && !p.split_recurrent) continue;
-    if (!p.split_bias_links && find_neuron(old.from)->type == NeuronType::bias) continue;
+    if (!splittable(old)) continue;
     const int id = innovations.split_neuron(old.from, old.to,
                                             [this](int n) { return find_neuron(n) != nullptr; });
     if (p.erase_split_link) {

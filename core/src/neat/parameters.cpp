@@ -120,6 +120,7 @@ void for_each_field(P& p, V&& v) {
   v("mutate_add_neuron_prob", p.mutate_add_neuron_prob, 0.0, kInf);
   v("split_bias_links", p.split_bias_links);
   v("erase_split_link", p.erase_split_link);
+  v("split_oldest_below", p.split_oldest_below, 0, 1000000);
   v("mutate_rem_simple_neuron_prob", p.mutate_rem_simple_neuron_prob, 0.0, kInf);
   v("recurrent_prob", p.recurrent_prob, 0.0, 1.0);
   v("recurrent_loop_prob", p.recurrent_loop_prob, 0.0, 1.0);

@@ -203,6 +203,10 @@ struct NeatParameters {
   bool split_bias_links = false;
   /// Add-neuron erases the split link (MultiNEAT) instead of keeping it disabled (NEAT 2002).
   bool erase_split_link = true;
+  /// In a genome of fewer links than this, add-neuron splits the oldest eligible link: it walks
+  /// the links in innovation order and takes each eligible one with probability 0.7 (NEAT 2002's
+  /// released code: 15). 0: any eligible link, uniformly.
+  int split_oldest_below = 0;
   /// Relative probability of removing a hidden neuron with one input and one output link.
   double mutate_rem_simple_neuron_prob = 0.0;
   /// Probability that an added link is recurrent (closes a cycle).

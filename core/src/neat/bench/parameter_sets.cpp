@@ -97,9 +97,14 @@ NeatParameters neat_2002_parameters(bool large_population) {
   // 75 %; 25 % of offspring by mutation only; interspecies mating 0.001; add-node 0.03,
   // add-link 0.05; matching genes inherited randomly; sigmoid slope 4.9. Not in the paper, from
   // its released code: survival 20 % (parents uniform among the best floor(0.2 n) + 1),
-  // mutation power 2.5, weights capped at +-8, 80 % of mated offspring mutated, recurrent
-  // links 20 % of new links (half of them self-loops). The code lets a structural mutation exclude the
-  // others (mutation_scheme "neat"); the profile follows the text (each independently).
+  // mutation power 2.5, weights capped at +-8, 80 % of mated offspring mutated, add-neuron
+  // never splits a bias link and, in genomes of fewer than 15 links, prefers the oldest link;
+  // after 20 generations without a new population record only the two best species reproduce.
+  // Recurrent links (20 % of new links, half of them self-loops, as in the code) only for the
+  // task that needs memory, double pole without velocities; XOR and double pole with
+  // velocities evolve feed-forward networks (our choice: the paper does not say). The code lets a
+  // structural mutation exclude the others (mutation_scheme "neat"); the profile follows the
+  // text (each independently).
   NeatParameters p;
   p.population_size = large_population ? 1000 : 150;
   p.dynamic_compatibility = false;
@@ -115,6 +120,7 @@ NeatParameters neat_2002_parameters(bool large_population) {
   p.old_age_penalty = 1.0;
   p.kill_worst_species = false;
   p.kill_worst_species_each = 0;
+  p.population_stagnation_age = 20;
   p.survival_rate = 0.2;
   p.parent_selection = ParentSelection::uniform;
   p.nonpositive_fitness = NonpositiveFitness::shift;
@@ -128,7 +134,8 @@ NeatParameters neat_2002_parameters(bool large_population) {
   p.mutation_scheme = MutationScheme::independent;  // the paper's text: operators independent
   p.mutate_add_neuron_prob = 0.03;
   p.mutate_add_link_prob = large_population ? 0.3 : 0.05;
-  p.split_bias_links = true;
+  p.split_bias_links = false;
+  p.split_oldest_below = 15;
   p.erase_split_link = false;
   p.mutate_rem_link_prob = 0.0;
   p.mutate_rem_simple_neuron_prob = 0.0;
@@ -141,7 +148,7 @@ NeatParameters neat_2002_parameters(bool large_population) {
   p.weight_replacement_max_power = 2.5;
   p.max_weight = 8.0;
   p.mutate_neuron_biases_prob = 0.0;
-  p.recurrent_prob = 0.2;
+  p.recurrent_prob = large_population ? 0.2 : 0.0;
   p.recurrent_loop_prob = 0.5;
   p.hidden_activation = Activation::unsigned_sigmoid;
   p.output_activation = Activation::unsigned_sigmoid;
