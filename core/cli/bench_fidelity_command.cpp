@@ -28,6 +28,7 @@
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/neat/population.hpp"
@@ -171,11 +172,10 @@ int bench_fidelity(const BenchFidelityOptions& options) {
     for (const fs::path& folder : experiments) {
       const size_t e = add_folder(folder);
       for (const fs::path& run : run_folders(folder)) {
-        const fs::path checkpoint = run / "checkpoint.json";
+        const fs::path checkpoint = run / result_files::kCheckpointFile;
         if (!fs::exists(checkpoint)) continue;
-        const nlohmann::json state = read_json_file(checkpoint);
-        const neat::Population population =
-            neat::Population::restore(state.at("population"), checkpoint.string());
+        const neat::Population population = neat::Population::restore(
+            result_files::read_checkpoint(checkpoint).population, checkpoint.string());
         const int generation = population.generation();
         const auto& genomes = population.genomes();
         for (size_t i = 0; i < genomes.size() && static_cast<int>(i) < options.per_run; ++i) {

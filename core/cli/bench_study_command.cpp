@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -20,6 +19,7 @@
 #include "commands.hpp"
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/runner.hpp"
 #include "morphodev/plugin_registry.hpp"
 
@@ -45,23 +45,17 @@ void count_evaluations(const fs::path& out, long long& genomes, long long& reuse
   genomes = 0;
   reused = 0;
   for (const auto& entry : fs::directory_iterator(out)) {
-    const fs::path file = entry.path() / "generations.csv";
+    const fs::path file = entry.path() / result_files::kGenerationsFile;
     if (!fs::exists(file)) continue;
-    std::ifstream in(file);
-    std::string line;
-    std::getline(in, line);
+    const result_files::CsvTable table = result_files::read_csv(file);
+    const std::size_t evaluations = table.column("evaluations");  // cumulative
+    const std::size_t reused_column = table.column("reused_evaluations");
     long long previous = 0;
-    while (std::getline(in, line)) {
-      std::vector<std::string> cells;
-      size_t start = 0;
-      for (size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1) {
-        cells.push_back(line.substr(start, comma - start));
-      }
-      cells.push_back(line.substr(start));
-      const long long cumulative = std::stoll(cells.at(7));  // the evaluations column
+    for (const std::vector<std::string>& cells : table.rows) {
+      const long long cumulative = std::stoll(cells[evaluations]);
       genomes += cumulative - previous;
       previous = cumulative;
-      reused += std::stoll(cells.at(cells.size() - 2));  // reused_evaluations
+      reused += std::stoll(cells[reused_column]);
     }
   }
 }

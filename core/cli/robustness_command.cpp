@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "morphodev/errors.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/robustness.hpp"
 #include "morphodev/io/atomic_file.hpp"
 
@@ -46,7 +47,8 @@ int robustness(const RobustnessArguments& arguments) {
   const RobustnessStudy study = run_robustness(
       experiments, arguments.options, PluginRegistry::instance(),
       [](const std::string& notice) { std::cerr << "morphodev: " << notice << "\n"; });
-  const fs::path out = arguments.out.empty() ? folder / "robustness.csv" : fs::path(arguments.out);
+  const fs::path out =
+      arguments.out.empty() ? folder / result_files::kRobustnessFile : fs::path(arguments.out);
   write_file_atomically(out, robustness_csv(study.rows));
   std::cout << "robustness: " << study.rows.size() << " evaluations of " << study.champions
             << " champions written to " << out.string() << "\n";

@@ -13,7 +13,7 @@ foreach(module statistics figures partial_results bad_input replay network study
 endforeach()
 
 if(TARGET morphodev)
-  foreach(module cli genome_import)
+  foreach(module cli genome_import result_files)
     add_test(NAME analysis:${module}
              COMMAND ${MORPHODEV_ANALYSIS_PYTHON} -m unittest -v test_${module}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

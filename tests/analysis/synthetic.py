@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from morphodev_analysis import result_files as rf
 
 BASE_FINAL = [0.91, 1.02, 0.85, 1.10, 0.97, 1.05, 0.88, 1.13, 0.94, 1.00]
 
@@ -47,26 +48,22 @@ def write_experiment(folder, name, finals, generations=30, development="developm
             rows.append([g, f"{best:.6f}", f"{mean:.6f}", f"{mean:.6f}", f"{mean * 0.9:.6f}",
                          f"{mean * 1.1:.6f}", 3, 50 * (g + 1), 11 + g // 10, 16 + g // 5,
                          f"{morph:.6f}", 1.0, 0, 0 if g == 0 else 3, 0.1])
-        _write_csv(folder / f"run-{run:02d}" / "generations.csv",
-                   ["generation", "best", "mean", "median", "q25", "q75", "species",
-                    "evaluations", "best_neurons", "best_links", parameter,
-                    "motion_range_scale", "failed_evaluations", "reused_evaluations", "wall_s"],
-                   rows)
+        _write_csv(folder / rf.run_folder_name(run) / rf.GENERATIONS_FILE,
+                   rf.generations_columns([parameter, "motion_range_scale"]), rows)
         # Species: one founder species of 50, splitting into two, then three (ids 1, 2, 3).
         species_rows = []
         for g in range(generations):
             k = 1 + min(g // 10, 2)
             sizes = [50 - 10 * (k - 1)] + [10] * (k - 1)
             species_rows += [[g, i + 1, size] for i, size in enumerate(sizes)]
-        _write_csv(folder / f"run-{run:02d}" / "species.csv", ["generation", "species_id", "size"],
+        _write_csv(folder / rf.run_folder_name(run) / rf.SPECIES_FILE, rf.SPECIES_COLUMNS,
                    species_rows)
         summary.append([run, 1000 + run, f"{final:.6f}", f"{final:.6f}", generations - 1])
-        (folder / f"run-{run:02d}" / "champion.json").write_text(
+        (folder / rf.run_folder_name(run) / rf.CHAMPION_FILE).write_text(
             json.dumps({"fitness": final, "generation": generations - 1, "genome": genome()}),
             encoding="utf-8")
     if write_summary:
-        _write_csv(folder / "summary.csv",
-                   ["run", "seed", "final_best", "best_ever", "generation_of_best_ever"], summary)
+        _write_csv(folder / rf.SUMMARY_FILE, rf.SUMMARY_COLUMNS, summary)
     return folder
 
 
@@ -93,7 +90,7 @@ def write_suite(root, conditions=None, robustness=True):
         grow = None if name == "nodev" else 12
         write_experiment(root / name, name, finals[name], development=dev, grow_until=grow)
     if robustness:
-        write_robustness(root / "robustness.csv",
+        write_robustness(root / rf.ROBUSTNESS_FILE,
                          [c for c in ("nodev", "growth_60", "mr_60")
                           if c in (conditions or finals)])
     return root
@@ -111,8 +108,7 @@ def write_robustness(path, conditions, runs=10):
                 for amount in (-0.10, -0.05, 0.05, 0.10):
                     norm = 1.0 - 1.5 * abs(amount) + rng.normal(0, 0.05)
                     rows.append([c, run, pert, amount, f"{norm * 1.5:.5f}", f"{norm:.5f}"])
-    _write_csv(Path(path), ["condition", "run", "perturbation", "amount", "fitness", "normalised"],
-               rows)
+    _write_csv(Path(path), rf.ROBUSTNESS_COLUMNS, rows)
 
 
 def genome():

@@ -1,5 +1,5 @@
 morphodev_add_test(experiment_tests SOURCES runner_test.cpp evaluator_test.cpp fitness_cache_test.cpp
-  robustness_test.cpp replay_test.cpp
+  robustness_test.cpp replay_test.cpp result_files_test.cpp
   test_support.cpp)
 
 # The real program, killed with SIGKILL mid-run and resumed, ends bit-identical to a clean run.

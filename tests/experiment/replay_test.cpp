@@ -11,20 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// One finished run of tiny.json.
-fs::path tiny_results() {
-  static const fs::path out = [] {
-    const fs::path folder = fresh_folder("replay-results");
-    RunOptions options;
-    options.out = folder;
-    options.progress = false;
-    options.runs = 1;
-    run_experiment(test_experiment("tiny.json"), build_plugins(), options);
-    return folder;
-  }();
-  return out;
-}
-
 std::string message_of(const std::function<void()>& action) {
   try {
     action();
@@ -37,7 +23,7 @@ std::string message_of(const std::function<void()>& action) {
 }  // namespace
 
 TEST_CASE("replay finds the champions of a results folder, a run folder or a file") {
-  const fs::path out = tiny_results();
+  const fs::path out = tiny_run("replay-1");
   const ChampionSources all = find_champions(out, false);
   CHECK(all.experiment_folder == out);
   CHECK(all.champion_files == std::vector<fs::path>{out / "run-01" / "champion.json"});
@@ -57,7 +43,7 @@ TEST_CASE("replay finds the champions of a results folder, a run folder or a fil
 }
 
 TEST_CASE("a replayed champion reproduces its recorded fitness, and a wrong record is caught") {
-  const fs::path out = tiny_results();
+  const fs::path out = tiny_run("replay-2");
   const ExperimentConfig config = load_results_experiment(out, build_plugins());
   const Evaluator evaluator(config, build_plugins());
   const std::vector<std::string> names{config.physics.plugin};
@@ -85,7 +71,7 @@ TEST_CASE("a replayed champion reproduces its recorded fitness, and a wrong reco
 }
 
 TEST_CASE("a backend comparison runs every genome on every backend at its generation") {
-  const fs::path out = tiny_results();
+  const fs::path out = tiny_run("replay-3");
   const ExperimentConfig config = load_results_experiment(out, build_plugins());
   const Evaluator evaluator(config, build_plugins());
   const std::vector<std::string> names{"physics.simbody", "physics.ode"};

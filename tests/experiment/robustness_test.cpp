@@ -13,17 +13,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A suite-like folder holding one finished run of tiny.json under suite/tiny.
-fs::path tiny_suite() {
-  static const fs::path suite = [] {
-    const fs::path folder = fresh_folder("robustness-suite");
-    RunOptions options;
-    options.out = folder / "tiny";
-    options.progress = false;
-    options.runs = 1;
-    run_experiment(test_experiment("tiny.json"), build_plugins(), options);
-    return folder;
-  }();
+/// A suite-like folder holding one finished run of tiny.json as its condition "tiny".
+fs::path tiny_suite(const std::string& name) {
+  const fs::path suite = fresh_folder(name);
+  RunOptions options;
+  options.out = suite / "tiny";
+  options.progress = false;
+  options.runs = 1;
+  run_experiment(test_experiment("tiny.json"), build_plugins(), options);
   return suite;
 }
 
@@ -60,7 +57,7 @@ TEST_CASE("robustness perturbs the final legs by a fraction of their length, the
 }
 
 TEST_CASE("robustness finds the chosen conditions of a suite and says which are missing") {
-  const fs::path suite = tiny_suite();
+  const fs::path suite = tiny_suite("robustness-find");
   std::vector<std::string> missing;
   const std::vector<fs::path> found = robustness_experiments(suite, {"absent", "tiny"}, &missing);
   REQUIRE(found.size() == 1);
@@ -78,7 +75,7 @@ TEST_CASE("robustness finds the chosen conditions of a suite and says which are 
 }
 
 TEST_CASE("robustness re-runs each champion unperturbed first and normalises by that fitness") {
-  const fs::path experiment = tiny_suite() / "tiny";
+  const fs::path experiment = tiny_suite("robustness-study") / "tiny";
   RobustnessOptions options;
   options.amounts = {0.05};
   std::vector<std::string> notices;

@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include "morphodev/experiment/runner.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -16,6 +18,16 @@ std::filesystem::path fresh_folder(const std::string& name) {
       std::filesystem::path(MORPHODEV_BINARY_DIR) / "tests" / "experiment" / "work" / name;
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
+  return folder;
+}
+
+std::filesystem::path tiny_run(const std::string& name) {
+  const std::filesystem::path folder = fresh_folder(name);
+  RunOptions options;
+  options.out = folder;
+  options.progress = false;
+  options.runs = 1;
+  run_experiment(test_experiment("tiny.json"), build_plugins(), options);
   return folder;
 }
 

@@ -15,6 +15,10 @@ ExperimentConfig test_experiment(const std::string& file_name);
 /// A fresh, empty folder under the build tree for one test.
 std::filesystem::path fresh_folder(const std::string& name);
 
+/// One finished run of tiny.json in a fresh folder of that name (one per test case: CTest runs
+/// test cases in parallel processes).
+std::filesystem::path tiny_run(const std::string& name);
+
 /// A file's text.
 std::string read_text(const std::filesystem::path& file);
 

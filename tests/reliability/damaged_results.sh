@@ -56,6 +56,12 @@ case_ edited_csv "$r/generations.csv: /: line 2 differs from the checkpoint's ro
 case_ missing_champion "$r/champion.json: /: missing" yes "rm $r/champion.json"
 case_ cut_species "$r/species.csv: /: the last line is cut short" yes \
   "truncate -s -2 $r/species.csv"
+# Checkpoints and champions are checked against schemas/checkpoint.schema.json and
+# schemas/champion.schema.json.
+case_ schema_checkpoint "$r/checkpoint.json: /wall_seconds: expected a number, got a string" yes \
+  "sed -i 's/\"wall_seconds\":[0-9.e+-]*/\"wall_seconds\":\"x\"/' $r/checkpoint.json"
+case_ schema_champion "$r/champion.json: /fitnes: unknown key \"fitnes\"" yes \
+  "sed -i 's/\"fitness\":/\"fitnes\":/' $r/champion.json"
 # A finished run is not written again: only the check and --recover repair its files.
 from=$work/clean
 case_ finished_edited_species "$r/species.csv: /: line 2 differs from the checkpoint's row" yes \

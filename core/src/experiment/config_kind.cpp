@@ -2,8 +2,8 @@
 
 #include "experiment/config_internal.hpp"
 #include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/io/json_file.hpp"
-#include "morphodev/io/json_schema.hpp"
 #include "morphodev/neat/genome.hpp"
 
 namespace morphodev {
@@ -24,11 +24,8 @@ std::vector<Problem> check_genome(const json& document, const std::string& file)
   const bool champion = document.contains("genome") && document.at("genome").is_object();
   const json& genome = champion ? document.at("genome") : document;
   const std::string base = champion ? "/genome" : "";
-  if (has_builtin_schema("genome.schema.json")) {
-    std::vector<Problem> problems =
-        validate_json(genome, builtin_schema("genome.schema.json"), file, base);
-    if (!problems.empty()) return problems;
-  }
+  std::vector<Problem> problems = result_files::champion_schema_problems(document, file);
+  if (!problems.empty()) return problems;
   try {
     neat::Genome::from_json(genome, file, base);
   } catch (const InputError& e) {

@@ -25,6 +25,17 @@ std::string format_duration(double seconds) {
 
 }  // namespace
 
+double RunPace::rate() const {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return elapsed > 0.0 ? static_cast<double>(evaluations_) / elapsed : 0.0;
+}
+
+double RunPace::seconds_left(double evaluations_left) const {
+  const double pace = rate();
+  return pace > 0.0 ? evaluations_left / pace : -1.0;
+}
+
 Progress::Progress(bool enabled)
     : enabled_(enabled), terminal_(isatty(fileno(stderr)) != 0),
       last_log_(std::chrono::steady_clock::now()) {}

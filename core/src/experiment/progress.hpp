@@ -6,6 +6,24 @@
 
 namespace morphodev {
 
+/// The pace of one run since it started here: evaluations per second, and the time the
+/// evaluations left would take at that pace.
+class RunPace {
+ public:
+  /// Starts the clock.
+  RunPace() : start_(std::chrono::steady_clock::now()) {}
+  /// Counts evaluations done.
+  void add(int evaluations) { evaluations_ += evaluations; }
+  /// Evaluations per second so far (0 before any).
+  double rate() const;
+  /// Seconds the evaluations left would take at rate(); -1 when unknown.
+  double seconds_left(double evaluations_left) const;
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  long long evaluations_ = 0;
+};
+
 /// Progress of a long job on stderr: a live status line on a terminal, a plain log line now
 /// and then otherwise, nothing when disabled. Safe to call from concurrent runs.
 class Progress {

@@ -5,12 +5,14 @@
 #include <utility>
 
 #include "morphodev/errors.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/neat/innovation_database.hpp"
 #include "morphodev/neat/rng.hpp"
 
 namespace morphodev {
 
 namespace fs = std::filesystem;
+using result_files::kChampionFile;
 
 std::vector<std::shared_ptr<PhysicsBackend>> replay_backends(const ExperimentConfig& config,
                                                              const std::vector<std::string>& names,
@@ -44,12 +46,11 @@ ChampionSources find_champions(const fs::path& source, bool experiment_given) {
   if (fs::is_directory(source) && is_experiment_results(source)) {
     sources.experiment_folder = source;
     for (const fs::path& run : run_folders(source)) {
-      if (fs::exists(run / "champion.json"))
-        sources.champion_files.push_back(run / "champion.json");
+      if (fs::exists(run / kChampionFile)) sources.champion_files.push_back(run / kChampionFile);
     }
-  } else if (fs::is_directory(source) && fs::exists(source / "champion.json")) {
+  } else if (fs::is_directory(source) && fs::exists(source / kChampionFile)) {
     sources.experiment_folder = source.parent_path();
-    sources.champion_files.push_back(source / "champion.json");
+    sources.champion_files.push_back(source / kChampionFile);
   } else if (fs::is_regular_file(source)) {
     sources.experiment_folder = source.parent_path().parent_path();
     sources.champion_files.push_back(source);

@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/io/json_file.hpp"
 
 namespace morphodev {
@@ -18,6 +19,8 @@ Champion champion_from_json(const nlohmann::json& document, const fs::path& file
   Champion champion;
   champion.file = file;
   const std::string name = file.string();
+  std::vector<Problem> problems = result_files::champion_schema_problems(document, name);
+  if (!problems.empty()) throw InputError(std::move(problems));
   if (document.is_object() && document.contains("genome")) {
     champion.genome = neat::Genome::from_json(document.at("genome"), name, "/genome");
     if (document.contains("fitness")) {
@@ -41,8 +44,8 @@ Champion champion_from_json(const nlohmann::json& document, const fs::path& file
 }
 
 bool is_experiment_results(const fs::path& folder) {
-  return fs::is_regular_file(folder / "experiment.json") &&
-         (fs::exists(folder / "summary.csv") || !run_folders(folder).empty());
+  return fs::is_regular_file(folder / result_files::kExperimentFile) &&
+         (fs::exists(folder / result_files::kSummaryFile) || !run_folders(folder).empty());
 }
 
 std::vector<fs::path> experiment_results_in(const fs::path& suite) {
@@ -62,7 +65,7 @@ std::vector<fs::path> run_folders(const fs::path& experiment) {
   if (!fs::is_directory(experiment)) return folders;
   for (const fs::directory_entry& entry : fs::directory_iterator(experiment)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_directory() && name.rfind("run-", 0) == 0) folders.push_back(entry.path());
+    if (entry.is_directory() && result_files::run_number(name)) folders.push_back(entry.path());
   }
   std::sort(folders.begin(), folders.end());
   return folders;
@@ -70,7 +73,7 @@ std::vector<fs::path> run_folders(const fs::path& experiment) {
 
 ExperimentConfig load_results_experiment(const fs::path& experiment,
                                          const PluginRegistry& plugins) {
-  const fs::path file = experiment / "experiment.json";
+  const fs::path file = experiment / result_files::kExperimentFile;
   nlohmann::json document = read_json_file(file);
   std::vector<Problem> problems;
   for (const char* key : {"physics", "development", "fitness"}) {

@@ -7,6 +7,7 @@
 
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/io/number_text.hpp"
 
@@ -85,8 +86,9 @@ RobustnessStudy run_robustness(const std::vector<fs::path>& experiments,
     const std::vector<Perturbation> perturbations =
         robustness_perturbations(final_morphology, options);
     for (const fs::path& run : run_folders(experiment)) {
-      if (!fs::exists(run / "champion.json")) continue;
-      champions.push_back(std::make_unique<Champion>(read_champion(run / "champion.json")));
+      const fs::path file = run / result_files::kChampionFile;
+      if (!fs::exists(file)) continue;
+      champions.push_back(std::make_unique<Champion>(read_champion(file)));
       const Champion& champion = *champions.back();
       for (const Perturbation& perturbation : perturbations) {
         tasks.push_back(
@@ -118,7 +120,7 @@ RobustnessStudy run_robustness(const std::vector<fs::path>& experiments,
 
 std::string robustness_csv(const std::vector<RobustnessRow>& rows) {
   std::ostringstream csv;
-  csv << "condition,run,perturbation,amount,fitness,normalised\n";
+  csv << result_files::csv_header(result_files::robustness_columns()) << '\n';
   for (const RobustnessRow& row : rows) {
     csv << row.condition << ',' << row.run << ',' << row.perturbation << ','
         << format_double(row.amount) << ',' << format_double(row.fitness) << ','

@@ -7,11 +7,12 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/io/atomic_file.hpp"
-#include "morphodev/io/json_schema.hpp"
 #include "morphodev/io/json_file.hpp"
+#include "morphodev/io/json_schema.hpp"
 
 namespace morphodev::detail {
 
@@ -19,10 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kGenerationsFile = "generations.csv";
-constexpr const char* kChampionFile = "champion.json";
-
-bool is_int(const nlohmann::json& j) { return j.is_number_integer() || j.is_number_unsigned(); }
+using result_files::kChampionFile;
+using result_files::kCheckpointFile;
+using result_files::kGenerationsFile;
+using result_files::kPreviousCheckpointFile;
+using result_files::kSpeciesFile;
 
 /// The lines of a text file (without their newlines); false when it cannot be read.
 bool read_lines(const fs::path& file, std::vector<std::string>* lines, bool* ends_with_newline) {
@@ -93,29 +95,6 @@ std::optional<Problem> check_csv(const fs::path& file, const std::string& what,
 
 }  // namespace
 
-std::string run_folder_name(int run) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "run-%02d", run);
-  return name;
-}
-
-std::string generations_header(const RobotModel& robot) {
-  std::string header =
-      "generation,best,mean,median,q25,q75,species,evaluations,best_neurons,best_links";
-  for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
-    header += "," + spec.name;
-  }
-  return header + ",failed_evaluations,reused_evaluations,wall_s";
-}
-
-nlohmann::json champion_json(const neat::Population& population, int run, std::uint64_t seed) {
-  return nlohmann::json{{"fitness", population.best_ever_fitness()},
-                        {"generation", population.best_ever_generation()},
-                        {"run", run},
-                        {"seed", seed},
-                        {"genome", population.best_ever().to_json()}};
-}
-
 void write_checkpoint(const fs::path& folder, const std::string& text) {
   const fs::path current = folder / kCheckpointFile;
   const fs::path previous = folder / kPreviousCheckpointFile;
@@ -133,6 +112,66 @@ void write_checkpoint(const fs::path& folder, const std::string& text) {
   write_file_atomically(current, text);
 }
 
+RunFolderWriter::RunFolderWriter(fs::path folder, const RobotModel& robot, int run,
+                                 std::uint64_t seed)
+    : folder_(std::move(folder)),
+      robot_(robot),
+      columns_(result_files::generations_columns(robot)) {
+  fs::create_directories(folder_);
+  state_.run = run;
+  state_.seed = seed;
+  state_.species_rows.emplace();
+}
+
+std::optional<result_files::Checkpoint> RunFolderWriter::resume() {
+  const fs::path file = folder_ / kCheckpointFile;
+  if (!fs::exists(file)) return std::nullopt;
+  result_files::Checkpoint checkpoint = result_files::read_checkpoint(file);
+  if (checkpoint.seed != state_.seed) {
+    throw InputError(file.string(), "/format",
+                     "not a checkpoint of this experiment's run " + std::to_string(state_.run));
+  }
+  const int run = state_.run;
+  state_ = checkpoint;
+  state_.run = run;
+  if (!state_.species_rows) state_.species_rows.emplace();  // older checkpoints had none
+  state_.population = nullptr;
+  state_.fitness_cache.reset();
+  return checkpoint;
+}
+
+void RunFolderWriter::add_species(const neat::Population& population) {
+  const std::vector<std::string> rows = result_files::species_rows(population);
+  state_.species_rows->insert(state_.species_rows->end(), rows.begin(), rows.end());
+}
+
+void RunFolderWriter::add_generation(const neat::GenerationStats& stats,
+                                     const MorphologyParameters& morphology, int failed, int reused,
+                                     double wall_seconds, const neat::Population& population,
+                                     bool champion_changed,
+                                     const std::optional<nlohmann::json>& fitness_cache) {
+  state_.rows.push_back(
+      result_files::generation_row(stats, robot_, morphology, failed, reused, wall_seconds));
+  state_.wall_seconds += wall_seconds;
+  state_.final_best = stats.best;
+  state_.generation = population.generation();
+  state_.best_ever = population.best_ever_fitness();
+  state_.generation_of_best_ever = population.best_ever_generation();
+  write_file_atomically(folder_ / kGenerationsFile, result_files::csv_text(columns_, state_.rows));
+  write_file_atomically(
+      folder_ / kSpeciesFile,
+      result_files::csv_text(result_files::species_columns(), *state_.species_rows));
+  if (champion_changed) {
+    write_file_atomically(
+        folder_ / kChampionFile,
+        result_files::champion_json(population, state_.run, state_.seed).dump(2) + "\n");
+  }
+  state_.population = population.checkpoint();
+  state_.fitness_cache = fitness_cache;
+  write_checkpoint(folder_, result_files::checkpoint_json(state_).dump());
+  state_.population = nullptr;  // not kept between generations
+}
+
 std::vector<Problem> check_checkpoint(const fs::path& file, const RunIdentity& identity) {
   const std::string name = file.string();
   nlohmann::json checkpoint;
@@ -141,69 +180,41 @@ std::vector<Problem> check_checkpoint(const fs::path& file, const RunIdentity& i
   } catch (const InputError& e) {
     return e.problems();
   }
-  std::vector<Problem> problems;
+  std::vector<Problem> problems = result_files::checkpoint_schema_problems(checkpoint, name);
+  if (!problems.empty()) return problems;
   auto problem = [&](const std::string& pointer, const std::string& message) {
     problems.push_back({name, pointer, message});
   };
-  if (!checkpoint.is_object()) {
-    problem("", "expected a checkpoint object");
-    return problems;
-  }
-  if (checkpoint.value("format", nlohmann::json()) != kCheckpointFormat) {
-    problem("/format", std::string("expected \"") + kCheckpointFormat + "\"");
-    return problems;
-  }
-  if (!checkpoint.contains("run") || checkpoint["run"] != identity.run) {
+  if (checkpoint["run"] != identity.run) {
     problem("/run", "expected run " + std::to_string(identity.run) + " (the folder's)");
   }
-  if (!checkpoint.contains("seed") || checkpoint["seed"] != identity.seed) {
-    problem("/seed", "expected seed " + std::to_string(identity.seed) +
-                         " (this experiment's run " + std::to_string(identity.run) + ")");
+  if (checkpoint["seed"] != identity.seed) {
+    problem("/seed", "expected seed " + std::to_string(identity.seed) + " (this experiment's run " +
+                         std::to_string(identity.run) + ")");
   }
-  const nlohmann::json& generation = checkpoint.value("generation", nlohmann::json());
-  if (!is_int(generation) || generation.get<long long>() < 0 ||
-      generation.get<long long>() > identity.generations) {
+  const long long generation = checkpoint["generation"].get<long long>();
+  if (generation > identity.generations) {
     problem("/generation",
             "expected a generation between 0 and " + std::to_string(identity.generations));
     return problems;
   }
-  const std::size_t done = generation.get<std::size_t>();
-  const nlohmann::json& rows = checkpoint.value("rows", nlohmann::json());
-  if (!rows.is_array() || rows.size() != done) {
-    problem("/rows", "expected " + std::to_string(done) + " rows (one per generation done)");
+  const nlohmann::json& rows = checkpoint["rows"];
+  if (rows.size() != static_cast<std::size_t>(generation)) {
+    problem("/rows", "expected " + std::to_string(generation) + " rows (one per generation done)");
   } else {
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (!rows[i].is_string() || !starts_with_generation(rows[i].get<std::string>(), i)) {
-        problem(append_pointer("/rows", i), "expected the text of generation " +
-                                                std::to_string(i) + "'s row");
+      if (!starts_with_generation(rows[i].get<std::string>(), i)) {
+        problem(append_pointer("/rows", i),
+                "expected the text of generation " + std::to_string(i) + "'s row");
       }
     }
   }
-  if (checkpoint.contains("species_rows")) {
-    const nlohmann::json& species = checkpoint["species_rows"];
-    bool strings = species.is_array();
-    for (std::size_t i = 0; strings && i < species.size(); ++i) strings = species[i].is_string();
-    if (!strings) problem("/species_rows", "expected an array of species.csv rows");
-  }
-  for (const char* key : {"wall_seconds", "final_best", "best_ever"}) {
-    if (!checkpoint.contains(key) || !checkpoint[key].is_number()) {
-      problem(std::string("/") + key, "expected a number");
-    }
-  }
-  if (!checkpoint.contains("generation_of_best_ever") ||
-      !is_int(checkpoint["generation_of_best_ever"])) {
-    problem("/generation_of_best_ever", "expected an integer");
-  }
-  if (!checkpoint.contains("population")) {
-    problem("/population", "expected the population");
-  } else {
-    try {
-      neat::Population::restore(checkpoint["population"], name);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) problem("/population" + p.pointer, p.message);
-    } catch (const std::exception& e) {
-      problem("/population", e.what());
-    }
+  try {
+    neat::Population::restore(checkpoint["population"], name);
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) problem("/population" + p.pointer, p.message);
+  } catch (const std::exception& e) {
+    problem("/population", e.what());
   }
   return problems;
 }
@@ -306,20 +317,21 @@ std::vector<std::string> recover_run_folder(const fs::path& folder, const RunIde
     return actions;
   }
   const nlohmann::json checkpoint = read_json_file(checkpoint_file);
-  std::string text = generations_header(robot) + "\n";
-  for (const std::string& row : rows_of(checkpoint)) text += row + "\n";
-  write_file_atomically(folder / kGenerationsFile, text);
+  write_file_atomically(
+      folder / kGenerationsFile,
+      result_files::csv_text(result_files::generations_columns(robot), rows_of(checkpoint)));
   actions.push_back("rewrote " + (folder / kGenerationsFile).string() + " from the checkpoint");
   if (checkpoint.contains("species_rows")) {
-    std::string species = std::string(kSpeciesHeader) + "\n";
-    for (const std::string& row : species_rows_of(checkpoint)) species += row + "\n";
-    write_file_atomically(folder / kSpeciesFile, species);
+    write_file_atomically(
+        folder / kSpeciesFile,
+        result_files::csv_text(result_files::species_columns(), species_rows_of(checkpoint)));
     actions.push_back("rewrote " + (folder / kSpeciesFile).string() + " from the checkpoint");
   }
   if (checkpoint["generation"].get<int>() > 0) {
     const neat::Population population = neat::Population::restore(checkpoint["population"]);
-    write_file_atomically(folder / kChampionFile,
-                          champion_json(population, identity.run, identity.seed).dump(2) + "\n");
+    write_file_atomically(
+        folder / kChampionFile,
+        result_files::champion_json(population, identity.run, identity.seed).dump(2) + "\n");
     actions.push_back("rewrote " + (folder / kChampionFile).string() + " from the checkpoint");
   }
   return actions;

@@ -1,12 +1,13 @@
 #pragma once
 
 /// @file
-/// The files of one run folder: names, the generations.csv header, the champion, the
-/// checkpoint (with the previous one kept beside it), and the checks `--resume` makes before
-/// it touches anything (internal).
+/// The files of one run folder as a run writes them (the checkpoint with the previous one kept
+/// beside it), and the checks `--resume` makes before it touches anything (internal). Names,
+/// columns and documents are result_files'.
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,33 +15,48 @@
 
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/neat/population.hpp"
 #include "morphodev/robot_model.hpp"
 
 namespace morphodev::detail {
 
-/// The checkpoint of a run folder.
-inline constexpr const char* kCheckpointFile = "checkpoint.json";
-/// The checkpoint of the generation before, kept for recovery.
-inline constexpr const char* kPreviousCheckpointFile = "checkpoint.prev.json";
-/// Written in every checkpoint's "format".
-inline constexpr const char* kCheckpointFormat = "morphodev-checkpoint-1";
-/// The species of every generation (the checkpoint's "species_rows").
-inline constexpr const char* kSpeciesFile = "species.csv";
-/// The first line of species.csv.
-inline constexpr const char* kSpeciesHeader = "generation,species_id,size";
-
-/// "run-NN".
-std::string run_folder_name(int run);
-
-/// The first line of generations.csv.
-std::string generations_header(const RobotModel& robot);
-
-/// The text of champion.json for a population's best genome.
-nlohmann::json champion_json(const neat::Population& population, int run, std::uint64_t seed);
-
 /// Writes a checkpoint atomically, first keeping the one it replaces as checkpoint.prev.json.
 void write_checkpoint(const std::filesystem::path& folder, const std::string& text);
+
+/// The files of one run folder as the run goes: after every generation its generations.csv
+/// line, its species.csv lines, the champion when it changed, then the checkpoint (in that
+/// order, each atomically, so a kill leaves at most the generation in flight ahead of the
+/// checkpoint).
+class RunFolderWriter {
+ public:
+  /// For run `run` with seed `seed` of an experiment on `robot`, in `folder` (created).
+  RunFolderWriter(std::filesystem::path folder, const RobotModel& robot, int run,
+                  std::uint64_t seed);
+
+  /// Continues from the folder's checkpoint, when there is one, and returns it.
+  /// @throws InputError when it fails its schema or belongs to another run.
+  std::optional<result_files::Checkpoint> resume();
+
+  /// Records the species of the generation about to be bred (call before epoch()).
+  void add_species(const neat::Population& population);
+
+  /// Records a finished generation and writes the folder's files: `champion_changed` rewrites
+  /// champion.json; `fitness_cache` goes into the checkpoint when given.
+  void add_generation(const neat::GenerationStats& stats, const MorphologyParameters& morphology,
+                      int failed, int reused, double wall_seconds,
+                      const neat::Population& population, bool champion_changed,
+                      const std::optional<nlohmann::json>& fitness_cache);
+
+  /// Best fitness of the last generation recorded.
+  double final_best() const { return state_.final_best; }
+
+ private:
+  std::filesystem::path folder_;
+  const RobotModel& robot_;
+  std::vector<std::string> columns_;
+  result_files::Checkpoint state_;
+};
 
 /// What `--resume` needs to know about one run of the experiment.
 struct RunIdentity {

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include <tbb/global_control.h>
@@ -16,10 +15,10 @@
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/fitness_cache.hpp"
 #include "morphodev/experiment/output_lock.hpp"
+#include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/experiment/stop_request.hpp"
 #include "morphodev/io/atomic_file.hpp"
-#include "morphodev/io/number_text.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/neat/population.hpp"
 #include "morphodev/neat/seeds.hpp"
@@ -33,11 +32,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using detail::champion_json;
-using detail::generations_header;
-using detail::kCheckpointFile;
-using detail::kCheckpointFormat;
-using detail::run_folder_name;
+using result_files::kCheckpointFile;
+using result_files::run_folder_name;
 
 /// The resolved experiment as written to OUT/experiment.json.
 nlohmann::json resolved_experiment(const ExperimentConfig& config, const PluginRegistry& plugins) {
@@ -50,56 +46,11 @@ nlohmann::json resolved_experiment(const ExperimentConfig& config, const PluginR
   return resolved;
 }
 
-std::string generation_row(const neat::GenerationStats& stats, const RobotModel& robot,
-                           const MorphologyParameters& morphology, int failed, int reused,
-                           double wall) {
-  std::ostringstream row;
-  row << stats.generation << ',' << format_double(stats.best) << ','
-      << format_double(stats.mean) << ',' << format_double(stats.median) << ','
-      << format_double(stats.q25) << ',' << format_double(stats.q75) << ',' << stats.species
-      << ',' << stats.evaluations << ',' << stats.best_neurons << ',' << stats.best_links;
-  for (const MorphologyParameterSpec& spec : robot.morphology_parameters()) {
-    const auto it = morphology.find(spec.name);
-    row << ',' << format_double(it == morphology.end() ? spec.default_value : it->second);
-  }
-  char wall_text[32];
-  std::snprintf(wall_text, sizeof(wall_text), "%.3f", wall);
-  row << ',' << failed << ',' << reused << ',' << wall_text;
-  return row.str();
-}
-
-void write_generations_csv(const fs::path& file, const std::string& header,
-                           const std::vector<std::string>& rows) {
-  std::string text = header + "\n";
-  for (const std::string& row : rows) text += row + "\n";
-  write_file_atomically(file, text);
-}
-
-/// The species.csv rows of a generation: the species its genomes were evaluated in.
-void append_species_rows(const neat::Population& population, std::vector<std::string>& rows) {
-  for (const neat::Species& species : population.species()) {
-    rows.push_back(std::to_string(population.generation()) + ',' + std::to_string(species.id) +
-                   ',' + std::to_string(species.members.size()));
-  }
-}
-
 void write_summary_csv(const fs::path& file, const std::vector<RunSummary>& runs) {
-  std::string text = "run,seed,final_best,best_ever,generation_of_best_ever\n";
-  for (const RunSummary& r : runs) {
-    text += std::to_string(r.run) + "," + std::to_string(r.seed) + "," +
-            format_double(r.final_best) + "," + format_double(r.best_ever) + "," +
-            std::to_string(r.generation_of_best_ever) + "\n";
-  }
-  write_file_atomically(file, text);
-}
-
-/// State of one run kept in its checkpoint, beside the population.
-struct RunState {
   std::vector<std::string> rows;
-  std::vector<std::string> species_rows;  // species.csv: generation,species_id,size
-  double wall_seconds = 0.0;
-  double final_best = 0.0;
-};
+  for (const RunSummary& run : runs) rows.push_back(result_files::summary_row(run));
+  write_file_atomically(file, result_files::csv_text(result_files::summary_columns(), rows));
+}
 
 RunSummary summary_of(const neat::Population& population, int run, std::uint64_t seed,
                       double final_best) {
@@ -112,43 +63,29 @@ class RunRunner {
   RunRunner(const ExperimentConfig& config, const Evaluator& evaluator, const fs::path& out,
             Progress& progress, std::optional<int> stop_after, std::optional<std::uint64_t> cache)
       : config_(config), evaluator_(evaluator), out_(out), progress_(progress),
-        header_(generations_header(*config.robot)), stop_after_(stop_after), cache_(cache) {}
+        stop_after_(stop_after), cache_(cache) {}
 
   /// Runs (or resumes, or finds finished) one run; returns its summary, or nothing when it
   /// stopped early (stop_after).
   std::optional<RunSummary> run(int run, int runs) {
     const std::uint64_t seed = run_seed(config_.seed, config_.name, run);
-    const fs::path folder = out_ / run_folder_name(run);
-    fs::create_directories(folder);
-    const fs::path checkpoint_file = folder / kCheckpointFile;
-    RunState state;
+    detail::RunFolderWriter files(out_ / run_folder_name(run), *config_.robot, run, seed);
     std::unique_ptr<neat::Population> population;
     std::optional<FitnessCache> cache;
     if (cache_) cache.emplace(*cache_);
-    if (fs::exists(checkpoint_file)) {
-      const nlohmann::json checkpoint = read_json_file(checkpoint_file);
-      if (checkpoint.value("format", "") != kCheckpointFormat ||
-          checkpoint.value("seed", std::uint64_t{0}) != seed) {
-        throw InputError(checkpoint_file.string(), "/format",
-                         "not a checkpoint of this experiment's run " + std::to_string(run));
-      }
-      population = std::make_unique<neat::Population>(
-          neat::Population::restore(checkpoint.at("population")));
-      state.rows = checkpoint.at("rows").get<std::vector<std::string>>();
-      state.species_rows = checkpoint.value("species_rows", std::vector<std::string>{});
-      state.wall_seconds = checkpoint.at("wall_seconds").get<double>();
-      state.final_best = checkpoint.at("final_best").get<double>();
-      if (cache && checkpoint.contains("fitness_cache")) {
-        cache = FitnessCache::from_json(checkpoint["fitness_cache"], *cache_,
-                                        checkpoint_file.string(), "/fitness_cache");
+    if (const std::optional<result_files::Checkpoint> resumed = files.resume()) {
+      population =
+          std::make_unique<neat::Population>(neat::Population::restore(resumed->population));
+      if (cache && resumed->fitness_cache) {
+        cache = FitnessCache::from_json(*resumed->fitness_cache, *cache_,
+                                        (out_ / run_folder_name(run) / kCheckpointFile).string(),
+                                        "/fitness_cache");
       }
     } else {
       population = std::make_unique<neat::Population>(
           config_.neat, 2, static_cast<int>(config_.robot->resolve({}).controlled.size()), seed);
     }
-    double final_best = state.final_best;
-    const auto run_start = std::chrono::steady_clock::now();
-    int evaluations_done = 0;
+    RunPace pace;
     int generations_done = 0;
     while (population->generation() < config_.generations) {
       if (stop_after_ && generations_done >= *stop_after_) return std::nullopt;
@@ -169,48 +106,25 @@ class RunRunner {
       }
       const int best_before = population->best_ever_generation();
       const double best_fitness_before = population->best_ever_fitness();
-      append_species_rows(*population, state.species_rows);
+      files.add_species(*population);
       const neat::GenerationStats stats = population->epoch();
-      evaluations_done += static_cast<int>(results.size());
-      final_best = stats.best;
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                        generation_start)
-                              .count();
-      state.rows.push_back(generation_row(stats, *config_.robot, morphology, failed, reused, wall));
-      state.wall_seconds += wall;
-      write_generations_csv(folder / "generations.csv", header_, state.rows);
-      write_generations_csv(folder / detail::kSpeciesFile, detail::kSpeciesHeader,
-                            state.species_rows);
-      if (generation == 0 || population->best_ever_generation() != best_before ||
-          population->best_ever_fitness() != best_fitness_before) {
-        write_file_atomically(folder / "champion.json",
-                              champion_json(*population, run, seed).dump(2) + "\n");
-      }
-      nlohmann::json checkpoint{{"format", kCheckpointFormat},
-                                {"run", run},
-                                {"seed", seed},
-                                {"generation", population->generation()},
-                                {"rows", state.rows},
-                                {"species_rows", state.species_rows},
-                                {"wall_seconds", state.wall_seconds},
-                                {"final_best", final_best},
-                                {"best_ever", population->best_ever_fitness()},
-                                {"generation_of_best_ever", population->best_ever_generation()},
-                                {"population", population->checkpoint()}};
-      if (cache) checkpoint["fitness_cache"] = cache->to_json();
-      detail::write_checkpoint(folder, checkpoint.dump());
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-      const double rate = elapsed > 0.0 ? evaluations_done / elapsed : 0.0;
-      const double evaluations_left =
-          static_cast<double>(genomes.size()) *
-          ((config_.generations - population->generation()) +
-           static_cast<double>(runs - run) * config_.generations);
-      progress_.generation(config_.name, run, runs, population->generation(),
-                           config_.generations, population->best_ever_fitness(), rate,
-                           rate > 0.0 ? evaluations_left / rate : -1.0);
+      pace.add(static_cast<int>(results.size()));
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - generation_start)
+              .count();
+      const bool champion_changed = generation == 0 ||
+                                    population->best_ever_generation() != best_before ||
+                                    population->best_ever_fitness() != best_fitness_before;
+      files.add_generation(stats, morphology, failed, reused, wall, *population, champion_changed,
+                           cache ? std::optional<nlohmann::json>(cache->to_json()) : std::nullopt);
+      const double evaluations_left = static_cast<double>(genomes.size()) *
+                                      ((config_.generations - population->generation()) +
+                                       static_cast<double>(runs - run) * config_.generations);
+      progress_.generation(config_.name, run, runs, population->generation(), config_.generations,
+                           population->best_ever_fitness(), pace.rate(),
+                           pace.seconds_left(evaluations_left));
     }
-    return summary_of(*population, run, seed, final_best);
+    return summary_of(*population, run, seed, files.final_best());
   }
 
  private:
@@ -218,7 +132,6 @@ class RunRunner {
   const Evaluator& evaluator_;
   fs::path out_;
   Progress& progress_;
-  std::string header_;
   std::optional<int> stop_after_;
   std::optional<std::uint64_t> cache_;  // the evaluation context when reusing results
 };
@@ -259,7 +172,7 @@ nlohmann::json as_written_now(const fs::path& out, const nlohmann::json& previou
 
 void prepare_output(const fs::path& out, const nlohmann::json& resolved, const RunOptions& options,
                     const ExperimentConfig& config, const PluginRegistry& plugins) {
-  const fs::path experiment_file = out / "experiment.json";
+  const fs::path experiment_file = out / result_files::kExperimentFile;
   bool exists = false;  // the lock file alone does not count
   if (fs::is_directory(out)) {
     for (const fs::directory_entry& entry : fs::directory_iterator(out)) {
@@ -342,14 +255,12 @@ std::vector<RunSummary> collect_finished(const ExperimentConfig& config, const f
       finished.push_back(*local);
       continue;
     }
-    const fs::path checkpoint = out / run_folder_name(run) / kCheckpointFile;
-    if (!fs::exists(checkpoint)) continue;
-    const nlohmann::json state = read_json_file(checkpoint);
-    if (state.at("generation").get<int>() < config.generations) continue;
-    finished.push_back(RunSummary{run, run_seed(config.seed, config.name, run),
-                                  state.at("final_best").get<double>(),
-                                  state.at("best_ever").get<double>(),
-                                  state.at("generation_of_best_ever").get<int>()});
+    const fs::path file = out / run_folder_name(run) / kCheckpointFile;
+    if (!fs::exists(file)) continue;
+    const result_files::Checkpoint state = result_files::read_checkpoint(file);
+    if (state.generation < config.generations) continue;
+    finished.push_back(RunSummary{run, run_seed(config.seed, config.name, run), state.final_best,
+                                  state.best_ever, state.generation_of_best_ever});
   }
   return finished;
 }
@@ -418,7 +329,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
       const std::lock_guard<std::mutex> lock(finished);
       progress.run_done(config.name, run, config.runs, result->final_best, result->best_ever);
       summary.runs.push_back(*result);
-      if (ranks == 1) write_summary_csv(out / "summary.csv", collect_finished(config, out, summary));
+      if (ranks == 1) {
+        write_summary_csv(out / result_files::kSummaryFile, collect_finished(config, out, summary));
+      }
     };
     if (!options.concurrent_runs) {
       for (int run : runs) run_one(run);
@@ -435,7 +348,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
   });
   if (rank == 0) {
     summary.runs = collect_finished(config, out, summary);
-    write_summary_csv(out / "summary.csv", summary.runs);
+    write_summary_csv(out / result_files::kSummaryFile, summary.runs);
   }
   return summary;
 }

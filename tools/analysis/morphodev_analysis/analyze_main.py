@@ -5,7 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import figures, genome_graph, stats, style, tables
+from . import figures, genome_graph, result_files as rf, stats, style, tables
 from .errors import InputError
 from .results import load_results, load_robustness
 
@@ -73,7 +73,7 @@ def draw_best_networks(experiments, out_dir, notes):
     """The champion network of each condition's best run, as <condition>_best_network.*."""
     written = []
     for exp in experiments:
-        champion = exp.path / f"run-{stats.best_run(exp):02d}" / "champion.json"
+        champion = exp.path / rf.run_folder_name(stats.best_run(exp)) / rf.CHAMPION_FILE
         if not champion.is_file():
             continue
         try:

@@ -5,6 +5,7 @@ import subprocess
 from pathlib import Path
 
 from .errors import InputError
+from .result_files import EXPERIMENT_FILE
 from .results import read_json
 
 #: Controller output order of the study (docs/study.md#controller), used when no robot file names them.
@@ -69,7 +70,7 @@ def find_joint_names(champion_path, robot_path=None, experiment_path=None):
         return names
     champion_path = Path(champion_path)
     candidates = [Path(experiment_path)] if experiment_path else [
-        champion_path.parent / "experiment.json", champion_path.parent.parent / "experiment.json"]
+        champion_path.parent / EXPERIMENT_FILE, champion_path.parent.parent / EXPERIMENT_FILE]
     for exp_path in candidates:
         if not exp_path.is_file():
             continue

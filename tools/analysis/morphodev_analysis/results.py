@@ -1,24 +1,21 @@
 """Reads the results layout of a run (docs/user-guide.md "Results"): experiments and suites."""
 
 import json
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from . import result_files as rf
 from .errors import InputError
 
-SUMMARY_COLUMNS = ["run", "final_best"]
-GENERATION_COLUMNS = ["generation", "best"]
-SPECIES_COLUMNS = ["generation", "species_id", "size"]
-#: generations.csv columns that are not morphology parameters.
-KNOWN_GENERATION_COLUMNS = {
-    "generation", "best", "mean", "median", "q25", "q75", "species", "evaluations",
-    "best_neurons", "best_links", "failed_evaluations", "reused_evaluations", "wall_s", "run",
-}
-_RUN_DIR = re.compile(r"run-(\d+)")
+#: The columns the analysis needs in each file.
+REQUIRED_SUMMARY_COLUMNS = ["run", "final_best"]
+REQUIRED_GENERATION_COLUMNS = ["generation", "best"]
+#: generations.csv columns that are not morphology parameters ("run" is added when read).
+KNOWN_GENERATION_COLUMNS = set(rf.GENERATIONS_LEADING_COLUMNS + rf.GENERATIONS_TRAILING_COLUMNS
+                               + ["run"])
 
 
 @dataclass
@@ -93,18 +90,18 @@ def run_dirs(folder):
     """{run number: folder} for every run-NN subfolder."""
     runs = {}
     for p in sorted(Path(folder).iterdir()):
-        m = _RUN_DIR.fullmatch(p.name)
-        if m and p.is_dir():
-            runs[int(m.group(1))] = p
+        run = rf.run_number(p.name)
+        if run is not None and p.is_dir():
+            runs[run] = p
     return runs
 
 
 def is_experiment(folder):
     """True when the folder holds an experiment's results (summary.csv or run-NN/generations.csv)."""
     folder = Path(folder)
-    if (folder / "summary.csv").is_file():
+    if (folder / rf.SUMMARY_FILE).is_file():
         return True
-    return folder.is_dir() and any((p / "generations.csv").is_file()
+    return folder.is_dir() and any((p / rf.GENERATIONS_FILE).is_file()
                                    for p in run_dirs(folder).values())
 
 
@@ -113,27 +110,27 @@ def load_experiment(folder):
     folder = Path(folder)
     notes = []
     config = {}
-    if (folder / "experiment.json").is_file():
-        config = read_json(folder / "experiment.json")
+    if (folder / rf.EXPERIMENT_FILE).is_file():
+        config = read_json(folder / rf.EXPERIMENT_FILE)
         if not isinstance(config, dict):
-            raise InputError(folder / "experiment.json", "/", "expected a JSON object")
+            raise InputError(folder / rf.EXPERIMENT_FILE, "/", "expected a JSON object")
     name = config.get("name") if isinstance(config.get("name"), str) else folder.name
     generations = {}
     for run, p in run_dirs(folder).items():
-        if (p / "generations.csv").is_file():
-            df = read_csv(p / "generations.csv", GENERATION_COLUMNS)
+        if (p / rf.GENERATIONS_FILE).is_file():
+            df = read_csv(p / rf.GENERATIONS_FILE, REQUIRED_GENERATION_COLUMNS)
             if len(df):
                 generations[run] = df.sort_values("generation").reset_index(drop=True)
     species = {}
     for run, p in run_dirs(folder).items():
-        if (p / "species.csv").is_file():
-            df = read_csv(p / "species.csv", SPECIES_COLUMNS)
+        if (p / rf.SPECIES_FILE).is_file():
+            df = read_csv(p / rf.SPECIES_FILE, rf.SPECIES_COLUMNS)
             if len(df):
                 species[run] = df.sort_values(["generation", "species_id"]).reset_index(drop=True)
     summary = None
-    has_summary = (folder / "summary.csv").is_file()
+    has_summary = (folder / rf.SUMMARY_FILE).is_file()
     if has_summary:
-        summary = read_csv(folder / "summary.csv", SUMMARY_COLUMNS)
+        summary = read_csv(folder / rf.SUMMARY_FILE, REQUIRED_SUMMARY_COLUMNS)
         summary = summary.dropna(subset=["final_best"])
     if (summary is None or summary.empty) and generations:
         rows = [{"run": r, "final_best": float(df["best"].iloc[-1]),
@@ -169,7 +166,7 @@ def load_results(root):
     if is_experiment(root):
         exp = load_experiment(root)
         if exp.summary.empty:
-            raise InputError(root / "summary.csv", "line 2", "no finished runs yet")
+            raise InputError(root / rf.SUMMARY_FILE, "line 2", "no finished runs yet")
         return [exp], list(exp.notes)
     experiments, notes = [], []
     for sub in sorted(p for p in root.iterdir() if p.is_dir()):
@@ -180,7 +177,7 @@ def load_results(root):
                 continue
             experiments.append(exp)
             notes.extend(exp.notes)
-        elif (sub / "experiment.json").is_file():
+        elif (sub / rf.EXPERIMENT_FILE).is_file():
             notes.append(f"{sub.name}: no results yet (experiment.json but no summary.csv); "
                          f"skipped")
     if not experiments:
@@ -196,7 +193,7 @@ def load_results(root):
 def load_robustness(root, experiments):
     """Every robustness.csv in the root folder and in the experiments' folders, concatenated."""
     required = ["run", "perturbation", "amount", "normalised"]
-    paths = [Path(root) / "robustness.csv"] + [e.path / "robustness.csv" for e in experiments]
+    paths = [Path(root) / rf.ROBUSTNESS_FILE] + [e.path / rf.ROBUSTNESS_FILE for e in experiments]
     frames, seen = [], set()
     for p in paths:
         if p.is_file() and p.resolve() not in seen:
