@@ -37,6 +37,7 @@ if(MORPHODEV_BUILD_TESTS)
   include(cmake/morphodev_testing.cmake)
 endif()
 
+add_subdirectory(sdk)
 add_subdirectory(core)
 add_subdirectory(plugins)
 

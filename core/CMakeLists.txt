@@ -1,13 +1,3 @@
-# The SDK: header-only, all a plugin needs.
-add_library(morphodev_sdk INTERFACE)
-add_library(morphodev::sdk ALIAS morphodev_sdk)
-set_target_properties(morphodev_sdk PROPERTIES EXPORT_NAME sdk)
-target_include_directories(morphodev_sdk INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(morphodev_sdk INTERFACE nlohmann_json::nlohmann_json)
-target_compile_features(morphodev_sdk INTERFACE cxx_std_17)
-
 # Schemas are compiled in, so validation never depends on where the program is run from.
 file(GLOB MORPHODEV_SCHEMA_FILES CONFIGURE_DEPENDS "${MORPHODEV_SCHEMA_DIR}/*.json")
 set(MORPHODEV_EMBEDDED_SCHEMAS "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp")
@@ -23,7 +13,11 @@ file(GLOB_RECURSE MORPHODEV_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOUR
 add_library(morphodev_core STATIC ${MORPHODEV_CORE_SOURCES} ${MORPHODEV_EMBEDDED_SCHEMAS})
 add_library(morphodev::core ALIAS morphodev_core)
 set_target_properties(morphodev_core PROPERTIES EXPORT_NAME core)
-target_include_directories(morphodev_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The core's own API; not part of the SDK, installed apart from it (component `core`).
+target_include_directories(morphodev_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/morphodev-core>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(morphodev_core
   PUBLIC morphodev::sdk
   PRIVATE Boost::filesystem valijson TBB::tbb ${CMAKE_DL_LIBS})

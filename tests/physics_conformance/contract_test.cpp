@@ -1,4 +1,4 @@
-// The Simulation contract that the base class states once (core/include/morphodev/physics.hpp):
+// The Simulation contract that the base class states once (sdk/include/morphodev/physics.hpp):
 // target count, bad targets and the blow-up rule, checked on the backend under test.
 #include <catch2/catch.hpp>
 #include <cmath>
