@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixture_path.hpp"
+#include "morphodev/physics.hpp"
 #include "morphodev/version.hpp"
 
 using Catch::Contains;
@@ -32,6 +33,43 @@ TEST_CASE("a library built for another ABI version is refused at the probe") {
   CHECK_THAT(refusal.reason,
              Contains("ABI version " + std::to_string(morphodev::kAbiVersion + 998)));
 }
+
+TEST_CASE("a library whose layout record differs is refused naming the type and both sizes") {
+  // Its descriptor and factory abort(): reaching this test's end shows they were never called.
+  const auto file = fixture::folder("wrong_layout") / "libfixture_wrong_layout.so";
+  const auto refusal = only_refusal(fixture::discover("wrong_layout"), file.filename().string());
+  const std::string size = std::to_string(sizeof(morphodev::Simulation));
+  const std::string larger = std::to_string(sizeof(morphodev::Simulation) + 8);
+  const std::string alignment = std::to_string(alignof(morphodev::Simulation));
+  CHECK(refusal.reason == file.string() + ": ABI layout mismatch: morphodev::Simulation is " +
+                              larger + " bytes (alignment " + alignment + ") in the plugin, " +
+                              size + " bytes (alignment " + alignment +
+                              ") in this morphodev; rebuild the plugin against this morphodev's "
+                              "SDK with the same compiler settings and standard library");
+}
+
+TEST_CASE("a library without a layout record is refused before its descriptor is read") {
+  const auto refusal = only_refusal(fixture::discover("no_layout"), "libfixture_no_layout.so");
+  CHECK_THAT(refusal.reason,
+             Contains("no layout record") && Contains("morphodev_plugin_layout symbol is missing"));
+}
+
+#if defined(__GLIBCXX__) && _GLIBCXX_USE_CXX11_ABI
+TEST_CASE("a plugin built with the pre-C++11 std::string ABI is refused naming both") {
+  // The good fixture's source, compiled with -D_GLIBCXX_USE_CXX11_ABI=0: a real build with
+  // other flags, registered by the ordinary macro.
+  const auto refusal =
+      only_refusal(fixture::discover("old_string_abi"), "libfixture_old_string_abi.so");
+  CHECK_THAT(refusal.reason,
+             Contains("ABI layout mismatch: standard library libstdc++ (pre-C++11 ABI) in the "
+                      "plugin, libstdc++ (C++11 ABI) in this morphodev"));
+  CHECK_THAT(refusal.reason,
+             Contains("; std::string is 8 bytes (alignment 8) in the plugin, " +
+                      std::to_string(sizeof(std::string)) + " bytes (alignment " +
+                      std::to_string(alignof(std::string)) + ") in this morphodev"));
+  CHECK_THAT(refusal.reason, Contains("morphodev::RobotInstance is "));
+}
+#endif
 
 TEST_CASE("a library without a descriptor is refused") {
   const auto refusal =
@@ -95,8 +133,9 @@ TEST_CASE("inspect() throws a PluginError naming the file and the reason") {
 
 TEST_CASE("scanning every fixture folder at once refuses each broken library and keeps the rest") {
   std::vector<std::filesystem::path> path;
-  for (const char* name : {"good", "throws", "wrong_kind", "undotted", "bad_schema", "duplicate",
-                           "wrong_abi", "no_descriptor", "not_a_plugin"}) {
+  for (const char* name :
+       {"good", "throws", "wrong_kind", "undotted", "bad_schema", "duplicate", "wrong_abi",
+        "wrong_layout", "no_layout", "old_string_abi", "no_descriptor", "not_a_plugin"}) {
     path.push_back(fixture::folder(name));
   }
   path.push_back(fixture::folder("no_such_case"));  // a missing folder is no error
@@ -106,8 +145,9 @@ TEST_CASE("scanning every fixture folder at once refuses each broken library and
   CHECK(names == std::vector<std::string>{"development.fixture_duplicate",
                                           "development.fixture_good",
                                           "development.fixture_throws"});
-  // wrong_kind, undotted, bad_schema, one duplicate, wrong_abi, no_descriptor, two not_a_plugin.
-  CHECK(registry.refusals().size() == 8);
+  // wrong_kind, undotted, bad_schema, one duplicate, wrong_abi, wrong_layout, no_layout,
+  // old_string_abi, no_descriptor, two not_a_plugin.
+  CHECK(registry.refusals().size() == 11);
   std::set<std::string> reasons;
   for (const auto& refusal : registry.refusals()) {
     CHECK_THAT(refusal.reason, Contains(refusal.library.string()));

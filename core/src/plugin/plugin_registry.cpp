@@ -13,6 +13,7 @@
 #include "morphodev/io/json_schema.hpp"
 #include "morphodev/plugin.hpp"
 #include "morphodev/plugin_parameters.hpp"
+#include "plugin/layout_check.hpp"
 
 namespace morphodev {
 
@@ -125,6 +126,13 @@ static Inspected inspect_library(const fs::path& file) {
     throw fail("built against plugin ABI version " + std::to_string(abi) +
                ", this morphodev needs " + std::to_string(kAbiVersion) + "; rebuild the plugin");
   }
+  if (!lib.has(kLayoutSymbol)) {
+    throw fail(std::string("no layout record: the ") + kLayoutSymbol +
+               " symbol is missing (use MORPHODEV_REGISTER_PLUGIN)");
+  }
+  const LayoutRecord* layout = lib.get<PluginLayoutFunction>(kLayoutSymbol)();
+  if (layout == nullptr) throw fail("the layout record is null");
+  if (const std::string problem = layout_problem(*layout); !problem.empty()) throw fail(problem);
   if (!lib.has(kDescriptorSymbol)) {
     throw fail(std::string("no plugin descriptor: the ") + kDescriptorSymbol +
                " symbol is missing (use MORPHODEV_REGISTER_PLUGIN)");

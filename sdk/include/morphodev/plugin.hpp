@@ -26,6 +26,7 @@
 
 #include "morphodev/development.hpp"
 #include "morphodev/fitness.hpp"
+#include "morphodev/layout.hpp"
 #include "morphodev/physics.hpp"
 #include "morphodev/plugin_base.hpp"
 #include "morphodev/version.hpp"
@@ -49,7 +50,8 @@ struct PluginDescriptor {
   const char* description;
 };
 
-/// Signature of the exported ABI probe, the first symbol the loader calls.
+/// Signature of the exported ABI probe, the first symbol the loader calls; the layout record
+/// (morphodev/layout.hpp) is the second.
 using PluginAbiVersionFunction = int();
 /// Signature of the exported descriptor accessor.
 using PluginDescriptorFunction = const PluginDescriptor*();
@@ -106,12 +108,17 @@ PluginBase* create_plugin(const char* parameters_json, char* error, std::size_t 
 }  // namespace detail
 }  // namespace morphodev
 
-/// Exports the C entry points of a plugin library. Use once, in one source file, at global scope.
+/// Exports the C entry points of a plugin library: the ABI probe, the layout record, the
+/// descriptor and the factory. Use once, in one source file, at global scope.
 /// Class: the plugin class; Name: dotted name; Version: "MAJOR.MINOR.PATCH"; Schema: JSON Schema
 /// text of the parameters; Description: one line.
 #define MORPHODEV_REGISTER_PLUGIN(Class, Name, Version, Schema, Description)                \
   extern "C" __attribute__((visibility("default"))) int morphodev_plugin_abi_version() {    \
     return ::morphodev::kAbiVersion;                                                        \
+  }                                                                                         \
+  extern "C" __attribute__((visibility("default"))) const ::morphodev::LayoutRecord*        \
+  morphodev_plugin_layout() {                                                               \
+    return &::morphodev::layout_record();                                                   \
   }                                                                                         \
   extern "C" __attribute__((visibility("default"))) const ::morphodev::PluginDescriptor*    \
   morphodev_plugin_descriptor() {                                                           \
