@@ -1,13 +1,13 @@
 #include "morphodev/experiment/fitness_cache.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "morphodev/errors.hpp"
 #include "morphodev/io/number_text.hpp"
 #include "morphodev/neat/network.hpp"
+#include "morphodev/parallel_for.hpp"
 
 namespace morphodev {
 namespace {
@@ -55,7 +55,7 @@ template <typename Body>
 void for_each_index(std::size_t n, const Body& body) {
   tbb::this_task_arena::isolate([&] {
     tbb::task_group_context context(tbb::task_group_context::isolated);
-    tbb::parallel_for(
+    threads::parallel_for(
         tbb::blocked_range<std::size_t>(0, n),
         [&](const tbb::blocked_range<std::size_t>& r) {
           for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);

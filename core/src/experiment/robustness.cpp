@@ -3,13 +3,14 @@
 #include <memory>
 #include <sstream>
 
-#include <tbb/parallel_for.h>
+#include <tbb/blocked_range.h>
 
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/io/number_text.hpp"
+#include "morphodev/parallel_for.hpp"
 
 namespace morphodev {
 
@@ -102,9 +103,12 @@ RobustnessStudy run_robustness(const std::vector<fs::path>& experiments,
   for (const Task& task : tasks) {
     robots.push_back(task.evaluator->robot_for(task.perturbation.morphology));
   }
-  tbb::parallel_for(size_t{0}, tasks.size(), [&](size_t i) {
-    tasks[i].fitness = tasks[i].evaluator->evaluate(*tasks[i].genome, robots[i]).fitness;
-  });
+  threads::parallel_for(
+      tbb::blocked_range<size_t>(0, tasks.size()), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t i = range.begin(); i != range.end(); ++i) {
+          tasks[i].fitness = tasks[i].evaluator->evaluate(*tasks[i].genome, robots[i]).fitness;
+        }
+      });
 
   RobustnessStudy study;
   study.champions = static_cast<int>(champions.size());

@@ -9,7 +9,6 @@
 
 #include <tbb/global_control.h>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
 #include "morphodev/experiment/evaluator.hpp"
@@ -22,6 +21,7 @@
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/neat/population.hpp"
 #include "morphodev/neat/seeds.hpp"
+#include "morphodev/parallel_for.hpp"
 #include "morphodev/version.hpp"
 #include "progress.hpp"
 #include "run_files.hpp"
@@ -336,7 +336,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
     if (!options.concurrent_runs) {
       for (int run : runs) run_one(run);
     } else {
-      tbb::parallel_for(
+      threads::parallel_for(
           tbb::blocked_range<size_t>(0, runs.size(), 1),
           [&](const tbb::blocked_range<size_t>& range) {
             for (size_t k = range.begin(); k != range.end(); ++k) run_one(runs[k]);

@@ -18,6 +18,15 @@ thread_local bool t_allocated MORPHODEV_FAST_TLS = false;  // dAllocateODEDataFo
 
 std::once_flag g_init_once;
 bool g_per_simulation = false;  // written once under g_init_once, read-only afterwards
+bool g_initialised = false;     // dInitODE2 done (under g_init_once)
+
+// Gives ODE's process data, and the per-thread data of every thread, back when this library
+// is unloaded (or the program ends): a plugin library outlives every simulation it made.
+struct CloseAtUnload {
+  ~CloseAtUnload() {
+    if (g_initialised) dCloseODE();
+  }
+} g_close_at_unload;
 
 std::mutex& serial_mutex() {
   static std::mutex mutex;
@@ -38,6 +47,7 @@ namespace morphodev::ode {
 void prepare_thread() {
   std::call_once(g_init_once, [] {
     dInitODE2(0);
+    g_initialised = true;
     dAllocateODEDataForThread(dAllocateMaskAll);
     // Does libode's dRandInt reach our dRand? Probe with a private state.
     std::uint32_t probe = 12345u;

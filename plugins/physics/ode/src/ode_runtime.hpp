@@ -15,7 +15,8 @@
 
 namespace morphodev::ode {
 
-/// dInitODE2 once per process and dAllocateODEDataForThread once per calling thread.
+/// dInitODE2 once per process and dAllocateODEDataForThread once per calling thread; dCloseODE
+/// runs when the library unloads.
 /// Cheap after the first call on a thread.
 void prepare_thread();
 
