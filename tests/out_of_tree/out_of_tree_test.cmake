@@ -19,13 +19,7 @@ set(example_build "${WORK_DIR}/example-build")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-function(run step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "${step} failed (${code}):\n${ARGN}\n${out}\n${err}")
-  endif()
-  message(STATUS "${step}: ok")
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake")
 
 run("install morphodev" ${CMAKE_COMMAND} --install "${MORPHODEV_BUILD_DIR}" --prefix "${prefix}")
 

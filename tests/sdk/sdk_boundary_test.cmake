@@ -15,13 +15,7 @@ foreach(var BUILD_DIR SOURCE_DIR WORK_DIR CASE)
   endif()
 endforeach()
 
-function(run step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "${step} failed (${code}):\n${ARGN}\n${out}\n${err}")
-  endif()
-  message(STATUS "${step}: ok")
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake")
 
 # Building <target> in <build> must fail because <header> is not on the include path.
 function(expect_missing_header build target header)
