@@ -7,6 +7,7 @@
 #include "morphodev/development.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/io/json_schema.hpp"
+#include "morphodev/io/number_text.hpp"
 
 namespace morphodev {
 namespace {
@@ -226,18 +227,17 @@ ExperimentConfig parse_experiment_into(const json& document, const fs::path& fil
     if (!is_multiple(period, step)) {
       found.push_back({name, "/controller/control_period",
                        "must be a positive multiple of evaluation.physics_step (" +
-                           detail::number_text(step) + "), got " + detail::number_text(period)});
+                           number_text(step) + "), got " + number_text(period)});
     } else if (!is_multiple(config.evaluation.duration, period)) {
       found.push_back({name, "/evaluation/duration",
                        "must be a positive multiple of controller.control_period (" +
-                           detail::number_text(period) + "), got " +
-                           detail::number_text(config.evaluation.duration)});
+                           number_text(period) + "), got " +
+                           number_text(config.evaluation.duration)});
     }
     if (config.evaluation.warmup != 0.0 && !is_multiple(config.evaluation.warmup, step)) {
       found.push_back({name, "/evaluation/warmup",
                        "must be 0 or a positive multiple of evaluation.physics_step (" +
-                           detail::number_text(step) + "), got " +
-                           detail::number_text(config.evaluation.warmup)});
+                           number_text(step) + "), got " + number_text(config.evaluation.warmup)});
     }
   }
   if (ok("neat")) {

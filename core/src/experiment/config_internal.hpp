@@ -33,9 +33,6 @@ void attribute_problems(std::vector<Problem>* problems, const std::string& merge
 /// Problems without exact duplicates, order kept.
 std::vector<Problem> unique_problems(const std::vector<Problem>& problems);
 
-/// Shortest text of a number for messages.
-std::string number_text(double value);
-
 }  // namespace morphodev::detail
 
 namespace morphodev::detail {

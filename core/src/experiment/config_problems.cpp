@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <utility>
 
@@ -61,15 +59,6 @@ std::vector<Problem> unique_problems(const std::vector<Problem>& problems) {
     if (seen.insert(problem.to_string()).second) kept.push_back(problem);
   }
   return kept;
-}
-
-std::string number_text(double value) {
-  for (int precision = 6; precision <= 17; ++precision) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) return buffer;
-  }
-  return std::to_string(value);
 }
 
 }  // namespace morphodev::detail

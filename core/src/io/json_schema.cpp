@@ -18,6 +18,7 @@
 
 #include "io/embedded_schemas.hpp"
 #include "io/schema_walker.hpp"
+#include "morphodev/io/number_text.hpp"
 
 namespace morphodev {
 namespace {
@@ -53,18 +54,8 @@ std::shared_ptr<const CompiledSchema> compiled(const json& schema) {
   return cache.emplace(key, std::move(entry)).first->second;
 }
 
-/// Shortest faithful text of a number.
-std::string format_number(double value) {
-  for (int precision = 6; precision <= 17; ++precision) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) return buffer;
-  }
-  return std::to_string(value);
-}
-
 std::string format_value(const json& value) {
-  if (value.is_number()) return format_number(value.get<double>());
+  if (value.is_number()) return number_text(value.get<double>());
   return value.dump();
 }
 
@@ -111,7 +102,7 @@ std::string quoted(const std::string& text, std::size_t from = 0) {
 std::string trailing_number(const std::string& text) {
   const std::size_t space = text.find_last_of(' ');
   try {
-    return format_number(std::stod(text.substr(space + 1)));
+    return number_text(std::stod(text.substr(space + 1)));
   } catch (const std::exception&) {
     return text.substr(space + 1);
   }

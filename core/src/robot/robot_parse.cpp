@@ -3,21 +3,15 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "morphodev/io/json_schema.hpp"
+#include "morphodev/io/number_text.hpp"
 #include "robot/robot_data.hpp"
 
 namespace morphodev {
 namespace {
 
 using nlohmann::json;
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 Vec3 vec3(const json& value) {
   return {value.at(0).get<double>(), value.at(1).get<double>(), value.at(2).get<double>()};
@@ -74,8 +68,9 @@ std::optional<InertiaTensor> parse_inertia(const json& item, const std::string& 
   const bool moments = item.contains("moments");
   const bool tensor = item.contains("tensor");
   if (moments == tensor) {
-    report(pointer, "give exactly one of \"moments\" (principal moments, with an optional "
-                    "\"frame\") or \"tensor\"");
+    report(pointer,
+           "give exactly one of \"moments\" (principal moments, with an optional "
+           "\"frame\") or \"tensor\"");
     return std::nullopt;
   }
   if (tensor && item.contains("frame")) {
@@ -125,9 +120,10 @@ std::vector<BodyInstance> parse_bodies(const json& list, const Reporter& report,
     if (item.value("shape", "box") == "cylinder") {
       body.shape = BodyShape::kCylinder;
       if (std::abs(body.size[0] - body.size[1]) > 1e-12 * std::max(body.size[0], body.size[1])) {
-        report(pointer + "/size", "a cylinder's first two extents are its diameter and must be "
-                                  "equal (got " + number_text(body.size[0]) + " and " +
-                                  number_text(body.size[1]) + ")");
+        report(pointer + "/size",
+               "a cylinder's first two extents are its diameter and must be "
+               "equal (got " +
+                   number_text(body.size[0]) + " and " + number_text(body.size[1]) + ")");
       }
     }
     if (item.contains("orientation") &&
@@ -205,8 +201,9 @@ std::vector<RobotJointSpec> parse_joints(const json& document,
       spec.lower = -HUGE_VAL;
       spec.upper = HUGE_VAL;
     } else {
-      report(pointer, "missing required key \"limits\" (only a revolute joint may go without "
-                      "limits: it is then cyclic)");
+      report(pointer,
+             "missing required key \"limits\" (only a revolute joint may go without "
+             "limits: it is then cyclic)");
     }
     if (spec.lower > spec.upper) {
       report(pointer + "/limits", "lower (" + number_text(spec.lower) + ") must be <= upper (" +
@@ -219,15 +216,17 @@ std::vector<RobotJointSpec> parse_joints(const json& document,
       spec.target_upper = item.at("target_range").at("upper").get<double>();
       if (spec.target_lower > spec.target_upper || spec.target_lower < spec.lower ||
           spec.target_upper > spec.upper) {
-        report(pointer + "/target_range", "must satisfy limits.lower <= lower <= upper <= "
-                                          "limits.upper");
+        report(pointer + "/target_range",
+               "must satisfy limits.lower <= lower <= upper <= "
+               "limits.upper");
       }
     }
     joint.locked = item.value("locked", false);
     joint.held = item.value("held", false);
     if (joint.locked && joint.held) {
-      report(pointer + "/held", "a joint is either locked (rigid) or held (by its actuator), "
-                                "not both");
+      report(pointer + "/held",
+             "a joint is either locked (rigid) or held (by its actuator), "
+             "not both");
     }
     spec.locked_position = item.value("locked_position", 0.0);
     if ((joint.locked || joint.held) && spec.lower <= spec.upper &&
@@ -341,12 +340,14 @@ std::vector<int> parse_controlled(const json& list, const std::vector<RobotJoint
     if (joints[found->second].joint.locked) {
       report(pointer, "joint \"" + name + "\" is locked; a controlled joint must not be locked");
     } else if (joints[found->second].joint.held) {
-      report(pointer, "joint \"" + name + "\" is held at a set position; a controlled joint "
-                      "must not be held");
+      report(pointer, "joint \"" + name +
+                          "\" is held at a set position; a controlled joint "
+                          "must not be held");
     } else if (!std::isfinite(joints[found->second].target_lower) ||
                !std::isfinite(joints[found->second].target_upper)) {
-      report(pointer, "joint \"" + name + "\" is cyclic (no limits); a controlled cyclic joint "
-                      "needs a \"target_range\"");
+      report(pointer, "joint \"" + name +
+                          "\" is cyclic (no limits); a controlled cyclic joint "
+                          "needs a \"target_range\"");
     }
     controlled.push_back(found->second);
   }

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "morphodev/io/number_text.hpp"
 #include "morphodev/robot_model.hpp"
 #include "robot/robot_data.hpp"
 
@@ -54,12 +54,6 @@ Motion joint_motion(const JointInstance& joint, double q) {
   return motion;
 }
 
-std::string number_text(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 /// Values for every parameter, checked; out-of-range values within rounding are clamped.
 MorphologyParameters checked_values(const RobotModel::Data& data,
                                     const MorphologyParameters& values) {
@@ -68,9 +62,8 @@ MorphologyParameters checked_values(const RobotModel::Data& data,
   std::vector<Problem> problems;
   for (const auto& [name, value] : values) {
     const std::string& key = name;  // C++17 lambdas cannot capture structured bindings (clang)
-    const auto spec =
-        std::find_if(data.parameters.begin(), data.parameters.end(),
-                     [&](const MorphologyParameterSpec& s) { return s.name == key; });
+    const auto spec = std::find_if(data.parameters.begin(), data.parameters.end(),
+                                   [&](const MorphologyParameterSpec& s) { return s.name == key; });
     if (spec == data.parameters.end()) {
       std::string names;
       for (const MorphologyParameterSpec& s : data.parameters) {
