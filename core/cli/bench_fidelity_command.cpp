@@ -30,8 +30,10 @@
 #include "morphodev/experiment/evaluator.hpp"
 #include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/results.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/neat/population.hpp"
+#include "morphodev/neat/quantile.hpp"
 #include "morphodev/plugin_registry.hpp"
 
 namespace morphodev::cli {
@@ -87,13 +89,6 @@ double pearson(const std::vector<double>& x, const std::vector<double>& y) {
   return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 nlohmann::json parse_object(const std::string& text, const std::string& option) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (!j.is_object()) throw InputError("", option, "a JSON object, got " + text);
@@ -104,11 +99,8 @@ int bench_fidelity(const BenchFidelityOptions& options) {
   if (options.results.empty()) throw InputError("", "RESULTS", "at least one results folder");
   if (options.per_run < 0) throw InputError("", "--per-run", "0 or more");
   const PluginRegistry& plugins = PluginRegistry::instance();
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                            static_cast<size_t>(threads));
+  const WorkerThreads workers(options.threads);
+  const int threads = workers.count();
   std::vector<nlohmann::json> settings{
       options.reference.empty() ? nlohmann::json::object()
                                 : parse_object(options.reference, "--reference")};
@@ -247,11 +239,12 @@ int bench_fidelity(const BenchFidelityOptions& options) {
                                      fitness[s].begin() + static_cast<long>(population_subjects));
     std::vector<double> difference;
     for (size_t i = 0; i < values.size(); ++i) difference.push_back(std::fabs(values[i] - reference[i]));
-    nlohmann::json row{{"setting", labels[s]},
-                       {"params", settings[s]},
-                       {"cpu_ms_per_evaluation", cpu_ms[s]},
-                       {"spearman", values.size() > 1 ? pearson(ranks(values), ranks(reference)) : 1.0},
-                       {"median_abs_difference", median(difference)}};
+    nlohmann::json row{
+        {"setting", labels[s]},
+        {"params", settings[s]},
+        {"cpu_ms_per_evaluation", cpu_ms[s]},
+        {"spearman", values.size() > 1 ? pearson(ranks(values), ranks(reference)) : 1.0},
+        {"median_abs_difference", neat::quantile(difference, 0.5)}};
     for (size_t i = population_subjects; i < subjects.size(); ++i) {
       row["champions"].push_back({{"file", subjects[i].label},
                                   {"fitness", fitness[s][i]},
@@ -312,7 +305,7 @@ void add_bench_fidelity_command(CLI::App& bench, Action& action) {
                       "file's) under the K-th results folder's experiment (default 1); repeatable");
   command->add_option("--per-run", options->per_run, "Genomes taken from each run's checkpoint")
       ->capture_default_str();
-  command->add_option("--threads", options->threads, "Threads (0: all cores)");
+  command->add_option("--threads", options->threads, kThreadsHelp);
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback(
       [options, &action] { action = [options] { return bench_fidelity(*options); }; });

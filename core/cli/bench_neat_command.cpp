@@ -18,7 +18,9 @@
 
 #include "commands.hpp"
 #include "morphodev/errors.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/neat/benchmarks.hpp"
+#include "morphodev/neat/quantile.hpp"
 
 namespace morphodev::cli {
 namespace {
@@ -73,8 +75,7 @@ Summary summarise(const std::vector<nb::RunResult>& results) {
   for (double e : evals) s.sd += (e - s.mean) * (e - s.mean);
   s.sd = s.solved > 1 ? std::sqrt(s.sd / (n - 1)) : 0.0;
   std::sort(evals.begin(), evals.end());
-  s.median = evals.size() % 2 ? evals[evals.size() / 2]
-                              : 0.5 * (evals[evals.size() / 2 - 1] + evals[evals.size() / 2]);
+  s.median = neat::quantile_of_sorted(evals, 0.5);
   s.worst = evals.back();
   s.generations /= n;
   s.hidden /= n;
@@ -244,13 +245,13 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
       ->check(CLI::IsMember({"xor", "pole", "pole-nv", "epoch"}));
   cmd->add_option("--runs", options->runs, "independent runs (default 100; pole-nv 10)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", options->seed, "seed of the first run; run k uses splitmix64(seed+k)");
+  cmd->add_option("--seed", options->seed,
+                  "seed of the runs; run k uses derive_seed(seed, k) (morphodev/neat/seeds.hpp)");
   cmd->add_option("--max-generations", options->max_generations,
                   "generation limit per run (default xor 100, pole 200, pole-nv 150; epoch: "
                   "generations timed, default 100)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", options->threads, "worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", options->threads, kThreadsHelp)->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", options->json, "print the figures as one JSON object");
   cmd->add_option("--profile", options->profile,
                   "tuned (default: the per-task sets of docs/neat-benchmarks.md) or neat2002 "
@@ -270,11 +271,7 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
                   "'{\"mutation_scheme\": \"roulette\"}'");
   cmd->callback([options, &action] {
     action = [options]() {
-      std::unique_ptr<tbb::global_control> limit;
-      if (options->threads > 0) {
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      static_cast<std::size_t>(options->threads));
-      }
+      const WorkerThreads workers(options->threads);
       return options->task == "epoch" ? run_epoch_timing(*options) : run_task(*options);
     };
   });

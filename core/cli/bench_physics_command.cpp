@@ -27,6 +27,7 @@
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/evaluator.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/neat/genome.hpp"
 #include "morphodev/neat/innovation_database.hpp"
 #include "morphodev/neat/rng.hpp"
@@ -94,9 +95,8 @@ Throughput measure(int evaluations, int threads, const Evaluate& evaluate) {
 int bench_physics(const BenchPhysicsOptions& options) {
   if (options.evaluations < 1) throw InputError("", "--evaluations", "at least 1");
   if (options.threads < 0) throw InputError("", "--threads", "0 (all cores) or more");
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                            static_cast<size_t>(threads));
+  const WorkerThreads workers(options.threads);
+  const int threads = workers.count();
   const PluginRegistry& plugins = PluginRegistry::instance();
   ExperimentConfig config = load_experiment(options.experiment, plugins);
   if (!options.backend.empty() && options.backend != config.physics.plugin) {
@@ -227,8 +227,7 @@ void add_bench_physics_command(CLI::App& bench, Action& action) {
       ->add_option("--experiment", options->experiment,
                    "Experiment whose robot, controller and evaluation are timed")
       ->capture_default_str();
-  command->add_option("--threads", options->threads, "Threads for the parallel figure (0: all)")
-      ->capture_default_str();
+  command->add_option("--threads", options->threads, kThreadsHelp)->capture_default_str();
   command->add_option("--evaluations", options->evaluations, "Evaluations per measurement")
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the fixed random controller genome")

@@ -21,6 +21,7 @@
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/runner.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/plugin_registry.hpp"
 
 namespace morphodev::cli {
@@ -71,9 +72,7 @@ int bench_study(const BenchStudyOptions& options) {
   if (options.runs < 0) throw InputError("", "--runs", "0 (twice the threads) or more");
   if (options.threads < 0) throw InputError("", "--threads", "0 (all cores) or more");
   const PluginRegistry& plugins = PluginRegistry::instance();
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = worker_threads(options.threads);
   ExperimentConfig config = load_experiment(options.experiment, plugins);
   if (!options.params.empty()) {
     const nlohmann::json overrides = nlohmann::json::parse(options.params, nullptr, false);
@@ -179,8 +178,7 @@ void add_bench_study_command(CLI::App& bench, Action& action) {
       ->capture_default_str();
   command->add_option("--runs", options->runs, "Runs (0: twice the threads)")
       ->capture_default_str();
-  command->add_option("--threads", options->threads, "Threads (0: all cores)")
-      ->capture_default_str();
+  command->add_option("--threads", options->threads, kThreadsHelp)->capture_default_str();
   command->add_flag("!--no-reuse", options->reuse, "Simulate every genome");
   command->add_flag("!--one-run-at-a-time", options->concurrent_runs,
                     "Run the runs one after another, each generation spread on the threads");

@@ -7,6 +7,7 @@
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/robustness.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/io/atomic_file.hpp"
 
 namespace morphodev::cli {
@@ -39,11 +40,7 @@ int robustness(const RobustnessArguments& arguments) {
     throw;
   }
   say_missing();
-  std::unique_ptr<tbb::global_control> limit;
-  if (arguments.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<size_t>(arguments.threads));
-  }
+  const WorkerThreads workers(arguments.threads);
   const RobustnessStudy study = run_robustness(
       experiments, arguments.options, PluginRegistry::instance(),
       [](const std::string& notice) { std::cerr << "morphodev: " << notice << "\n"; });
@@ -82,7 +79,7 @@ void add_robustness_command(CLI::App& app, Action& action) {
       ->add_option("--range-parameter", arguments->options.range_parameter,
                    "Morphology parameter that scales the motion range")
       ->capture_default_str();
-  command->add_option("--threads", arguments->threads, "Worker threads (default: all)");
+  command->add_option("--threads", arguments->threads, kThreadsHelp);
   command->add_option("--out", arguments->out, "Output CSV (default: FOLDER/robustness.csv)");
   command->callback(
       [arguments, &action] { action = [arguments] { return robustness(*arguments); }; });

@@ -2,13 +2,14 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "mpi_coordinator.hpp"
 #include "morphodev/experiment/config.hpp"
 #include "morphodev/experiment/crash_report.hpp"
 #include "morphodev/experiment/runner.hpp"
 #include "morphodev/experiment/stop_request.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/plugin_registry.hpp"
+#include "mpi_coordinator.hpp"
 
 namespace morphodev::cli {
 
@@ -85,7 +86,7 @@ void add_run_command(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand("run", "Run an experiment or a suite");
   command->add_option("file", arguments->file, "Experiment or suite JSON file")->required();
   command->add_option("--out", arguments->options.out, "Output folder (default: the file's)");
-  command->add_option("--threads", arguments->options.threads, "Worker threads (default: all)")
+  command->add_option("--threads", arguments->options.threads, kThreadsHelp)
       ->check(CLI::NonNegativeNumber);
   command->add_option("--runs", arguments->runs, "Override the number of runs")
       ->check(CLI::PositiveNumber);

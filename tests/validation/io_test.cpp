@@ -1,4 +1,5 @@
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,6 +12,7 @@
 #include "morphodev/io/atomic_file.hpp"
 #include "morphodev/io/json_file.hpp"
 #include "morphodev/io/json_schema.hpp"
+#include "morphodev/io/number_text.hpp"
 
 namespace fs = std::filesystem;
 using morphodev::InputError;
@@ -210,4 +212,16 @@ TEST_CASE("concurrent readers never see a partial file") {
   done = true;
   reader.join();
   CHECK(partial.load() == 0);
+}
+
+TEST_CASE("numbers in messages read like %g and back as the same double") {
+  CHECK(morphodev::number_text(0.1) == "0.1");
+  CHECK(morphodev::number_text(0.0001) == "0.0001");
+  CHECK(morphodev::number_text(1e8) == "1e+08");
+  CHECK(morphodev::number_text(-2.5) == "-2.5");
+  CHECK(morphodev::number_text(0.123456789) == "0.123456789");  // not rounded to 6 digits
+  for (double x : {0.1 + 0.2, 1.0 / 3.0, 6.02214076e23, 5e-324}) {
+    CHECK(std::strtod(morphodev::number_text(x).c_str(), nullptr) == x);
+  }
+  CHECK(morphodev::format_double(0.0001) == "1e-04");  // files: shortest exact text instead
 }

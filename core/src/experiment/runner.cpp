@@ -17,9 +17,12 @@
 #include "morphodev/experiment/result_files.hpp"
 #include "morphodev/experiment/results.hpp"
 #include "morphodev/experiment/stop_request.hpp"
+#include "morphodev/experiment/worker_threads.hpp"
 #include "morphodev/io/atomic_file.hpp"
 #include "morphodev/io/json_file.hpp"
+#include "morphodev/io/number_text.hpp"
 #include "morphodev/neat/population.hpp"
+#include "morphodev/neat/quantile.hpp"
 #include "morphodev/neat/seeds.hpp"
 #include "morphodev/parallel_for.hpp"
 #include "morphodev/version.hpp"
@@ -292,11 +295,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
     prepare_output(out, resolved, options, config, plugins);
   });
 
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                            static_cast<size_t>(threads));
+  const WorkerThreads workers(options.threads);
   Evaluator evaluator(config, plugins);
   evaluator.set_time_limit(options.evaluation_limit);
   Progress progress(options.progress && rank == 0);
@@ -373,19 +372,6 @@ std::vector<ExperimentSummary> run_suite(const SuiteConfig& suite, const PluginR
   return summaries;
 }
 
-namespace {
-
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
-  const size_t low = static_cast<size_t>(position);
-  const size_t high = std::min(low + 1, values.size() - 1);
-  return values[low] + (position - static_cast<double>(low)) * (values[high] - values[low]);
-}
-
-}  // namespace
-
 std::string final_fitness_table(const std::vector<ExperimentSummary>& experiments) {
   size_t width = 10;
   for (const ExperimentSummary& e : experiments) width = std::max(width, e.name.size());
@@ -398,8 +384,8 @@ std::string final_fitness_table(const std::vector<ExperimentSummary>& experiment
     std::vector<double> finals;
     for (const RunSummary& r : e.runs) finals.push_back(r.final_best);
     std::snprintf(line, sizeof(line), "%-*s %5zu %10.4f %10.4f %10.4f\n", static_cast<int>(width),
-                  e.name.c_str(), finals.size(), quantile(finals, 0.5), quantile(finals, 0.25),
-                  quantile(finals, 0.75));
+                  e.name.c_str(), finals.size(), neat::quantile(finals, 0.5),
+                  neat::quantile(finals, 0.25), neat::quantile(finals, 0.75));
     text += line;
   }
   return text;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "morphodev/neat/quantile.hpp"
+
 namespace morphodev::neat {
 namespace {
 
@@ -14,14 +16,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// ceil(fraction * n), guarded against products like 0.3 * 10 = 3.0000000000000004.
 std::size_t fraction_of(double fraction, std::size_t n) {
   return static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(n) - 1e-9));
-}
-
-/// Linear-interpolation quantile of sorted values (numpy's default).
-double quantile(const std::vector<double>& sorted, double q) {
-  const double pos = q * static_cast<double>(sorted.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
 }  // namespace
@@ -237,9 +231,9 @@ GenerationStats Population::epoch() {
   std::sort(sorted.begin(), sorted.end());
   stats.best = sorted.back();
   stats.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
-  stats.median = quantile(sorted, 0.5);
-  stats.q25 = quantile(sorted, 0.25);
-  stats.q75 = quantile(sorted, 0.75);
+  stats.median = quantile_of_sorted(sorted, 0.5);
+  stats.q25 = quantile_of_sorted(sorted, 0.25);
+  stats.q75 = quantile_of_sorted(sorted, 0.75);
   stats.species = static_cast<int>(species_.size());
   evaluations_ += static_cast<long long>(fitness_.size());
   stats.evaluations = evaluations_;

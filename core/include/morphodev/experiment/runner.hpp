@@ -31,7 +31,7 @@ class RunCoordinator {
 struct RunOptions {
   /// Output folder; empty: the experiment's own `output`.
   std::filesystem::path out;
-  /// Worker threads; 0: every core.
+  /// Worker threads; 0: every core this process may run on (see worker_threads.hpp).
   int threads = 0;
   /// Overrides the experiment's number of runs.
   std::optional<int> runs;
