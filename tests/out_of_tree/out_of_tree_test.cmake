@@ -23,15 +23,7 @@ include("${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake")
 
 run("install morphodev" ${CMAKE_COMMAND} --install "${MORPHODEV_BUILD_DIR}" --prefix "${prefix}")
 
-set(configure_args -S "${EXAMPLE_SOURCE_DIR}" -B "${example_build}" -DCMAKE_BUILD_TYPE=Release
-                   "-DCMAKE_PREFIX_PATH=${prefix}")
-if(GENERATOR)
-  list(APPEND configure_args -G "${GENERATOR}")
-endif()
-if(CXX_COMPILER)
-  list(APPEND configure_args "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
-endif()
-run("configure the example" ${CMAKE_COMMAND} ${configure_args})
+configure("configure the example" "${EXAMPLE_SOURCE_DIR}" "${example_build}")
 run("build the example" ${CMAKE_COMMAND} --build "${example_build}")
 
 # Runs the installed morphodev plugins --json with MORPHODEV_PLUGIN_PATH=<path>; sets <out_var>.

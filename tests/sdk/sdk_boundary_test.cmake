@@ -31,17 +31,6 @@ function(expect_missing_header build target header)
   message(STATUS "${target}: refused at compile time (${header} not found)")
 endfunction()
 
-function(configure step source build)
-  set(args -S "${source}" -B "${build}" -DCMAKE_BUILD_TYPE=Release
-           "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" ${ARGN})
-  if(GENERATOR)
-    list(APPEND args -G "${GENERATOR}")
-  endif()
-  if(CXX_COMPILER)
-    list(APPEND args "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
-  endif()
-  run("${step}" ${CMAKE_COMMAND} ${args})
-endfunction()
 
 if(CASE STREQUAL "in_tree")
   expect_missing_header("${BUILD_DIR}" fixture_sdk_includes_genome morphodev/neat/genome.hpp)

@@ -7,3 +7,17 @@ function(run step)
   endif()
   message(STATUS "${step}: ok")
 endfunction()
+
+# configure(<step> <source> <build> [args...]): configures a project against the prefix
+# ${WORK_DIR}/prefix, with the test's GENERATOR and CXX_COMPILER when given.
+function(configure step source build)
+  set(args -S "${source}" -B "${build}" -DCMAKE_BUILD_TYPE=Release
+           "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" ${ARGN})
+  if(GENERATOR)
+    list(APPEND args -G "${GENERATOR}")
+  endif()
+  if(CXX_COMPILER)
+    list(APPEND args "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
+  endif()
+  run("${step}" ${CMAKE_COMMAND} ${args})
+endfunction()
