@@ -1,1 +1,1 @@
-morphodev_add_test(robot_tests SOURCES robot_model_test.cpp robot_resolve_test.cpp robot_physics_test.cpp robot_features_test.cpp)
+morphodev_add_test(robot_tests SOURCES robot_model_test.cpp robot_resolve_test.cpp robot_physics_test.cpp robot_features_test.cpp rotation_test.cpp)

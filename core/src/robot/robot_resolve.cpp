@@ -3,31 +3,11 @@
 
 #include "morphodev/io/number_text.hpp"
 #include "morphodev/robot_model.hpp"
+#include "morphodev/rotation.hpp"
 #include "robot/robot_data.hpp"
 
 namespace morphodev {
 namespace {
-
-/// Hamilton product a * b.
-Quaternion multiply(const Quaternion& a, const Quaternion& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-
-/// Rotation of angle about a unit axis.
-Quaternion axis_angle(const Vec3& axis, double angle) {
-  const double s = std::sin(angle / 2.0);
-  return {std::cos(angle / 2.0), axis[0] * s, axis[1] * s, axis[2] * s};
-}
-
-Vec3 rotate(const Quaternion& q, const Vec3& v) {
-  const Quaternion p{0.0, v[0], v[1], v[2]};
-  const Quaternion conjugate{q[0], -q[1], -q[2], -q[3]};
-  const Quaternion r = multiply(multiply(q, p), conjugate);
-  return {r[1], r[2], r[3]};
-}
 
 /// A rigid motion: x -> rotation * (x - pivot) + pivot + shift.
 struct Motion {

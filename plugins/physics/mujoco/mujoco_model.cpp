@@ -11,6 +11,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "morphodev/rotation.hpp"
+
 namespace morphodev::mujoco {
 
 namespace {
@@ -21,12 +23,9 @@ constexpr double kPi = 3.14159265358979323846;
   throw std::invalid_argument("physics.mujoco: " + what);
 }
 
-Eigen::Vector3d vec(const Vec3& v) {
-  return {v[0], v[1], v[2]};
-}
-
-Eigen::Quaterniond quat(const Quaternion& q) {
-  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+// The point x in the frame at `origin` turned by `frame`.
+Vec3 local(const Quaternion& frame, const Vec3& origin, const Vec3& x) {
+  return rotate(conjugate(frame), {x[0] - origin[0], x[1] - origin[1], x[2] - origin[2]});
 }
 
 // Writes numbers separated by spaces, exactly (17 significant digits).
@@ -43,12 +42,13 @@ class Attr {
   std::ostringstream out_;
 };
 
-std::string xyz(const Eigen::Vector3d& v) {
-  return Attr(v.x(), v.y(), v.z()).str();
+template <typename V>
+std::string xyz(const V& v) {
+  return Attr(v[0], v[1], v[2]).str();
 }
 
-std::string wxyz(const Eigen::Quaterniond& q) {
-  return Attr(q.w(), q.x(), q.y(), q.z()).str();
+std::string wxyz(const Quaternion& q) {
+  return Attr(q[0], q[1], q[2], q[3]).str();
 }
 
 }  // namespace
@@ -105,16 +105,14 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
   // Collision bits: the plane (1) meets ground-colliding geoms (2); with self-collision every
   // robot geom (2 or 4) also meets every other (affinity 6), but for the excluded pairs.
   size_t emitted = 0;
-  const std::function<void(size_t, const Eigen::Vector3d&, const Eigen::Quaterniond&)> emit =
-      [&](size_t b, const Eigen::Vector3d& parent_p, const Eigen::Quaterniond& parent_q) {
+  const std::function<void(size_t, const Vec3&, const Quaternion&)> emit =
+      [&](size_t b, const Vec3& parent_p, const Quaternion& parent_q) {
         ++emitted;
         const BodyInstance& body = robot.bodies[b];
-        const Eigen::Vector3d pos = vec(body.pose.position);
-        const Eigen::Quaterniond q = quat(body.pose.orientation);
-        const Eigen::Quaterniond inverse = q.conjugate();
-        xml << "<body name=\"" << body_name(b)
-            << "\" pos=" << xyz(parent_q.conjugate() * (pos - parent_p))
-            << " quat=" << wxyz(parent_q.conjugate() * q) << ">\n";
+        const Vec3& pos = body.pose.position;
+        const Quaternion& q = body.pose.orientation;
+        xml << "<body name=\"" << body_name(b) << "\" pos=" << xyz(local(parent_q, parent_p, pos))
+            << " quat=" << wxyz(multiply(conjugate(parent_q), q)) << ">\n";
         const int j = held_by[b];
         if (j < 0) {
           xml << "<freejoint/>\n";
@@ -125,8 +123,8 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
               !joint.cyclic && (hinge ? joint.lower > -kPi || joint.upper < kPi
                                       : std::isfinite(joint.lower) || std::isfinite(joint.upper));
           xml << "<joint name=\"j" << j << "\" type=\"" << (hinge ? "hinge" : "slide")
-              << "\" pos=" << xyz(inverse * (vec(joint.anchor) - pos))
-              << " axis=" << xyz(inverse * vec(joint.axis).normalized()) << " limited=\""
+              << "\" pos=" << xyz(local(q, pos, joint.anchor))
+              << " axis=" << xyz(rotate(conjugate(q), joint.axis)) << " limited=\""
               << (limited ? "true" : "false") << "\"";
           if (limited) {
             xml << " range="
@@ -146,7 +144,8 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
         Eigen::Matrix3d axes = principal.eigenvectors();
         if (axes.determinant() < 0) axes.col(0) *= -1.0;
         const Eigen::Vector3d moments = principal.eigenvalues();
-        xml << "<inertial pos=\"0 0 0\" quat=" << wxyz(Eigen::Quaterniond(axes))
+        const Eigen::Quaterniond r(axes);
+        xml << "<inertial pos=\"0 0 0\" quat=" << wxyz({r.w(), r.x(), r.y(), r.z()})
             << " mass=" << Attr(body.mass).str() << " diaginertia=" << xyz(moments) << "/>\n";
         custom << "<numeric name=\"" << body_name(b) << "\" data=" << xyz(moments) << "/>\n";
         const bool cylinder = body.shape == BodyShape::kCylinder;
@@ -159,7 +158,7 @@ std::string robot_mjcf(const RobotInstance& robot, const PhysicsSettings& settin
         xml << "</body>\n";
       };
   for (size_t b = 0; b < n; ++b) {
-    if (held_by[b] < 0) emit(b, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
+    if (held_by[b] < 0) emit(b, {0.0, 0.0, 0.0}, kIdentityRotation);
   }
   if (emitted != n) refuse("the joints of robot '" + robot.name + "' form a loop");
   for (const TargetRange& c : robot.controlled) {

@@ -5,22 +5,6 @@
 
 namespace morphodev::ode {
 
-Quaternion multiply(const Quaternion& a, const Quaternion& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-
-Quaternion conjugate(const Quaternion& q) {
-  return {q[0], -q[1], -q[2], -q[3]};
-}
-
-Vec3 rotate(const Quaternion& q, const Vec3& v) {
-  const Quaternion p = multiply(multiply(q, {0.0, v[0], v[1], v[2]}), conjugate(q));
-  return {p[1], p[2], p[3]};
-}
-
 namespace {
 
 int find_root(std::vector<int>& parent, int i) {

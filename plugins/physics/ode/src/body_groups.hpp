@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "morphodev/geometry.hpp"
+#include "morphodev/rotation.hpp"
 #include "morphodev/robot_instance.hpp"
 
 namespace morphodev::ode {
@@ -47,12 +48,5 @@ struct BodyGroups {
 
 /// Groups the bodies. With merge false every body is its own group.
 BodyGroups group_bodies(const RobotInstance& robot, bool merge);
-
-/// Hamilton product a * b.
-Quaternion multiply(const Quaternion& a, const Quaternion& b);
-/// Conjugate (inverse of a unit quaternion).
-Quaternion conjugate(const Quaternion& q);
-/// Rotates v by the unit quaternion q.
-Vec3 rotate(const Quaternion& q, const Vec3& v);
 
 }  // namespace morphodev::ode

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "collision_filter.hpp"
+#include "morphodev/rotation.hpp"
 #include "ode_runtime.hpp"
 
 namespace morphodev::ode {

@@ -24,8 +24,8 @@ TEST_CASE("body groups: members' offsets rebuild every start position", "[ode]")
   for (size_t b = 0; b < robot.bodies.size(); ++b) {
     const ode::GroupMember& m = groups.members[b];
     const ode::BodyGroup& g = groups.groups[static_cast<size_t>(m.group)];
-    const Vec3 d = ode::rotate(g.pose.orientation, m.offset);
-    const Quaternion q = ode::multiply(g.pose.orientation, m.rotation);
+    const Vec3 d = rotate(g.pose.orientation, m.offset);
+    const Quaternion q = multiply(g.pose.orientation, m.rotation);
     for (size_t k = 0; k < 3; ++k) {
       worst =
           std::max(worst, std::abs(g.pose.position[k] + d[k] - robot.bodies[b].pose.position[k]));
