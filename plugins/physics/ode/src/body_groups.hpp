@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "morphodev/geometry.hpp"
-#include "morphodev/rotation.hpp"
 #include "morphodev/robot_instance.hpp"
+#include "morphodev/rotation.hpp"
 
 namespace morphodev::ode {
 
