@@ -129,6 +129,59 @@ TEST_CASE("missing required keys and bounds are reported") {
   CHECK(below[0].message == "must be >= 0");
 }
 
+TEST_CASE("every keyword's problem is worded from the schema, not from the validator's text") {
+  const json schema = json::parse(R"({"type": "object", "properties": {
+    "m": {"type": "number", "multipleOf": 0.5, "exclusiveMaximum": 4},
+    "p": {"type": "string", "pattern": "^[a-z]+$", "maxLength": 3},
+    "u": {"type": "array", "uniqueItems": true, "minItems": 3},
+    "t": {"type": "array", "items": [{"type": "string"}], "additionalItems": false},
+    "k": {"const": 3},
+    "o": {"type": "object", "maxProperties": 1, "patternProperties": {"^x_": {}},
+          "additionalProperties": false}}})");
+  const json doc = json::parse(
+      R"({"m": 4.25, "p": "Abcd", "u": [1, 1], "t": ["s", 2], "k": 4, "o": {"x_a": 1, "y": 2}})");
+  const std::vector<Problem> problems = morphodev::validate_json(doc, schema, "f.json");
+  CHECK(has_problem(problems, "/m", "must be a multiple of 0.5"));
+  CHECK(has_problem(problems, "/m", "must be < 4"));
+  CHECK(has_problem(problems, "/p", "must match the pattern \"^[a-z]+$\""));
+  CHECK(has_problem(problems, "/p", "must be at most 3 characters long"));
+  CHECK(has_problem(problems, "/u", "items must be unique"));
+  CHECK(has_problem(problems, "/u", "must have at least 3 items"));
+  CHECK(has_problem(problems, "/t", "must have at most 1 items"));
+  CHECK(has_problem(problems, "/k", "expected 3"));
+  CHECK(has_problem(problems, "/o", "must have at most 1 keys"));
+  CHECK(has_problem(problems, "/o/y", "unknown key \"y\""));
+  CHECK_FALSE(has_problem(problems, "/o/x_a", "unknown key"));
+  CHECK(problems.size() == 10);
+}
+
+TEST_CASE("branches: each failing anyOf branch says what it expected; a matched one says nothing") {
+  const json schema = json::parse(R"({"type": "object", "properties": {
+    "f": {"anyOf": [{"type": "string"}, {"type": "integer", "minimum": 3}]},
+    "i": {"if": {"type": "number"}, "then": {"minimum": 1}, "else": {"type": "string"}},
+    "n": {"not": {"type": "string"}}}})");
+  const std::vector<Problem> failing =
+      morphodev::validate_json(json{{"f", 0.5}, {"i", true}, {"n", "s"}}, schema, "f");
+  CHECK(has_problem(failing, "/f", "expected a string, got a number"));
+  CHECK(has_problem(failing, "/f", "expected an integer, got a number"));
+  CHECK_FALSE(has_problem(failing, "/f", "does not match any"));  // the branches say more
+  CHECK(has_problem(failing, "/i", "expected a string, got a boolean"));
+  CHECK_FALSE(has_problem(failing, "/i", "must be >= 1"));  // "if" failed: "then" does not apply
+  CHECK(has_problem(failing, "/n", "matches a form that is not allowed"));
+  const std::vector<Problem> one =
+      morphodev::validate_json(json{{"f", "s"}, {"i", 0}}, schema, "f");
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].pointer == "/i");
+  CHECK(one[0].message == "must be >= 1");
+}
+
+TEST_CASE("a failure of a keyword the messages do not cover names the keyword") {
+  const json schema = json::parse(R"({"type": "array", "contains": {"type": "string"}})");
+  const std::vector<Problem> problems = morphodev::validate_json(json{1, 2}, schema, "f");
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].message == "does not satisfy the schema's \"contains\"");
+}
+
 TEST_CASE("a valid document has no problems") {
   CHECK(morphodev::validate_json(json{{"a", 1}, {"b", json::array()}}, kSchema, "f").empty());
 }

@@ -1,12 +1,10 @@
 #include "morphodev/io/json_schema.hpp"
 
-#include <cstdio>
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <regex>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -17,8 +15,8 @@
 #include <valijson/validator.hpp>
 
 #include "io/embedded_schemas.hpp"
+#include "io/schema_check.hpp"
 #include "io/schema_walker.hpp"
-#include "morphodev/io/number_text.hpp"
 
 namespace morphodev {
 namespace {
@@ -52,69 +50,6 @@ std::shared_ptr<const CompiledSchema> compiled(const json& schema) {
   }
   const std::lock_guard<std::mutex> lock(mutex);
   return cache.emplace(key, std::move(entry)).first->second;
-}
-
-std::string format_value(const json& value) {
-  if (value.is_number()) return number_text(value.get<double>());
-  return value.dump();
-}
-
-/// "a string", "an object", ...
-std::string with_article(const std::string& type) {
-  const bool vowel = !type.empty() && std::string("aeiou").find(type[0]) != std::string::npos;
-  return (vowel ? "an " : "a ") + type;
-}
-
-std::string type_of(const json& value) {
-  switch (value.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "boolean";
-    case json::value_t::object:
-      return "object";
-    case json::value_t::array:
-      return "array";
-    case json::value_t::string:
-      return "string";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-      return "integer";
-    default:
-      return "number";
-  }
-}
-
-bool starts_with(const std::string& text, const std::string& prefix) {
-  return text.rfind(prefix, 0) == 0;
-}
-
-/// The text between the first pair of single quotes after `from`.
-std::string quoted(const std::string& text, std::size_t from = 0) {
-  const std::size_t open = text.find('\'', from);
-  if (open == std::string::npos) return "";
-  const std::size_t close = text.rfind('\'');
-  if (close <= open) return "";
-  return text.substr(open + 1, close - open - 1);
-}
-
-/// The number at the end of a valijson message ("... than or equal to 0.000000").
-std::string trailing_number(const std::string& text) {
-  const std::size_t space = text.find_last_of(' ');
-  try {
-    return number_text(std::stod(text.substr(space + 1)));
-  } catch (const std::exception&) {
-    return text.substr(space + 1);
-  }
-}
-
-/// A keyword's value in the first candidate that has it, or nullptr.
-const json* keyword(const std::vector<const json*>& candidates, const std::string& name) {
-  for (const json* node : candidates) {
-    const auto found = node->find(name);
-    if (found != node->end()) return &*found;
-  }
-  return nullptr;
 }
 
 /// Turns valijson's context (["<root>", "[key]", "[0]"]) into reference tokens.
@@ -157,160 +92,57 @@ std::string pointer_of(const std::string& base, const std::vector<std::string>& 
   return pointer;
 }
 
-/// Keys an object's schemas accept, for unknown-key messages; empty when any key is accepted.
-std::vector<std::string> unknown_keys(const json& object, const std::vector<const json*>& schemas,
-                                      std::set<std::string>* allowed) {
-  std::vector<std::string> unknown;
-  std::vector<std::regex> patterns;
-  for (const json* node : schemas) {
-    const auto additional = node->find("additionalProperties");
-    if (additional != node->end() && !(additional->is_boolean() && !additional->get<bool>())) {
-      return {};
-    }
-    const auto properties = node->find("properties");
-    if (properties != node->end() && properties->is_object()) {
-      for (const auto& item : properties->items()) allowed->insert(item.key());
-    }
-    const auto pattern_properties = node->find("patternProperties");
-    if (pattern_properties != node->end() && pattern_properties->is_object()) {
-      for (const auto& item : pattern_properties->items()) patterns.emplace_back(item.key());
-    }
-  }
-  for (const auto& item : object.items()) {
-    if (allowed->count(item.key()) != 0) continue;
-    bool matched = false;
-    for (const std::regex& pattern : patterns)
-      matched = matched || std::regex_search(item.key(), pattern);
-    if (!matched) unknown.push_back(item.key());
-  }
-  return unknown;
+/// Whether the place `inner` lies strictly inside the place `outer`.
+bool inside(const std::vector<std::string>& inner, const std::vector<std::string>& outer) {
+  return inner.size() > outer.size() && std::equal(outer.begin(), outer.end(), inner.begin());
 }
 
-std::string join_keys(const std::set<std::string>& keys) {
-  std::string text;
-  for (const std::string& key : keys) text += (text.empty() ? "" : ", ") + key;
-  return text;
-}
-
-/// valijson summaries that only repeat a nested error.
-bool is_summary(const std::string& message) {
-  static const char* const kSummaries[] = {
-      "Failed to validate against schema associated with property name",
-      "Failed to validate item #",
-      "Failed to validate against additional properties schema",
-      "Failed to validate against child schema",
-      "Failed to validate against schema associated with pattern",
-      "Failed to validate against a conditional schema",
-      "Failed to validate against dependent schema",
-      "Cannot validate item #",
-  };
-  for (const char* summary : kSummaries) {
-    if (starts_with(message, summary)) return true;
+/// Plain-word problems at the places where valijson found the document failing: what the value
+/// there breaks of the schemas that apply to it, worked out from the schema and the value. A
+/// failing place with nothing below it and no keyword broken that this checks gets a generic
+/// problem naming the unchecked keyword, or, for a failure nothing here explains, valijson's own
+/// description.
+std::vector<Problem> describe(const valijson::ValidationResults& results, const json& document,
+                              const json& schema, const std::string& file,
+                              const std::string& base) {
+  // Each place once, where valijson last reported it: an object's own problems come after its
+  // members'.
+  std::vector<std::pair<std::vector<std::string>, std::string>> places;  // tokens, description
+  for (const valijson::ValidationResults::Error& error : results) {
+    std::vector<std::string> tokens = tokens_of(error.context);
+    const auto same = [&tokens](const auto& place) { return place.first == tokens; };
+    const auto found = std::find_if(places.begin(), places.end(), same);
+    const std::string description = found == places.end() ? error.description : found->second;
+    if (found != places.end()) places.erase(found);
+    places.emplace_back(std::move(tokens), description);
   }
-  return false;
-}
-
-/// Translates one valijson error into plain-word problems.
-void translate(const valijson::ValidationResults::Error& error, const json& document,
-               const json& schema, const std::string& file, const std::string& base,
-               std::vector<Problem>* out) {
-  const std::string& text = error.description;
-  if (is_summary(text)) return;
-  const std::vector<std::string> tokens = tokens_of(error.context);
-  const std::string pointer = pointer_of(base, tokens);
-  const json* value = value_at(document, tokens);
-  const std::vector<const json*> schemas = detail::subschemas_at(schema, document, tokens);
-  auto add = [&](const std::string& where, const std::string& message) {
-    out->push_back(Problem{file, where, message});
-  };
-
-  if (starts_with(text, "Missing required property")) {
-    add(pointer, "missing required key \"" + quoted(text) + "\"");
-  } else if (starts_with(text, "Object contains a property")) {
-    std::set<std::string> allowed;
-    std::vector<std::string> unknown;
-    if (value != nullptr && value->is_object()) unknown = unknown_keys(*value, schemas, &allowed);
-    if (unknown.empty()) unknown.push_back(quoted(text, text.find("constraints:")));
-    const std::string hint =
-        allowed.empty() ? "" : " (expected one of: " + join_keys(allowed) + ")";
-    for (const std::string& key : unknown) {
-      add(append_pointer(pointer, key), "unknown key \"" + key + "\"" + hint);
-    }
-  } else if (starts_with(text, "Value type not permitted")) {
-    std::string expected;
-    if (const json* type = keyword(schemas, "type")) {
-      const json types = type->is_array() ? *type : json::array({*type});
-      for (std::size_t i = 0; i < types.size(); ++i) {
-        if (!types[i].is_string()) continue;
-        expected += (expected.empty() ? "" : " or ") + with_article(types[i].get<std::string>());
+  std::vector<Problem> problems;
+  for (const auto& [tokens, description] : places) {
+    const std::string pointer = pointer_of(base, tokens);
+    const std::size_t before = problems.size();
+    std::vector<std::string> unchecked;
+    const json* value = value_at(document, tokens);
+    if (value != nullptr) {
+      for (const json* node : detail::applied_schemas(schema, document, tokens)) {
+        for (const detail::KeywordProblem& p :
+             detail::keyword_problems(schema, *node, *value, &unchecked)) {
+          problems.push_back(
+              Problem{file, p.key.empty() ? pointer : append_pointer(pointer, p.key), p.message});
+        }
       }
     }
-    const std::string got = value != nullptr ? with_article(type_of(*value)) : "another type";
-    add(pointer,
-        expected.empty() ? "wrong type: got " + got : "expected " + expected + ", got " + got);
-  } else if (starts_with(text, "Expected number greater than or equal to")) {
-    const json* bound = keyword(schemas, "minimum");
-    add(pointer, "must be >= " + (bound ? format_value(*bound) : trailing_number(text)));
-  } else if (starts_with(text, "Expected number greater than")) {
-    const json* bound = keyword(schemas, "exclusiveMinimum");
-    add(pointer, "must be > " + (bound ? format_value(*bound) : trailing_number(text)));
-  } else if (starts_with(text, "Expected number less than or equal to")) {
-    const json* bound = keyword(schemas, "maximum");
-    add(pointer, "must be <= " + (bound ? format_value(*bound) : trailing_number(text)));
-  } else if (starts_with(text, "Expected number less than")) {
-    const json* bound = keyword(schemas, "exclusiveMaximum");
-    add(pointer, "must be < " + (bound ? format_value(*bound) : trailing_number(text)));
-  } else if (starts_with(text, "Failed to match against any enum values")) {
-    const json* values = keyword(schemas, "enum");
-    std::string list;
-    if (values != nullptr && values->is_array()) {
-      for (const json& item : *values) list += (list.empty() ? "" : ", ") + item.dump();
-    }
-    add(pointer, list.empty() ? "not one of the allowed values" : "expected one of " + list);
-  } else if (starts_with(text, "Failed to match expected value set by 'const'")) {
-    const json* constant = keyword(schemas, "const");
-    add(pointer, constant ? "expected " + constant->dump() : "not the required value");
-  } else if (starts_with(text, "Array should contain no fewer than")) {
-    const json* bound = keyword(schemas, "minItems");
-    add(pointer,
-        "must have at least " + (bound ? bound->dump() : trailing_number(text)) + " items");
-  } else if (starts_with(text, "Array should contain no more than")) {
-    const json* bound = keyword(schemas, "maxItems");
-    add(pointer, "must have at most " + (bound ? bound->dump() : trailing_number(text)) + " items");
-  } else if (starts_with(text, "String should be no fewer than")) {
-    const json* bound = keyword(schemas, "minLength");
-    const std::string n = bound ? bound->dump() : "1";
-    add(pointer, n == "1" ? "must not be empty" : "must be at least " + n + " characters long");
-  } else if (starts_with(text, "String should be no more than")) {
-    const json* bound = keyword(schemas, "maxLength");
-    add(pointer,
-        "must be at most " + (bound ? bound->dump() : std::string("?")) + " characters long");
-  } else if (starts_with(text, "Object should have no fewer than")) {
-    const json* bound = keyword(schemas, "minProperties");
-    add(pointer, "must have at least " + (bound ? bound->dump() : std::string("1")) + " keys");
-  } else if (starts_with(text, "Object should have no more than")) {
-    const json* bound = keyword(schemas, "maxProperties");
-    add(pointer, "must have at most " + (bound ? bound->dump() : std::string("?")) + " keys");
-  } else if (starts_with(text, "Failed to match regex")) {
-    const json* pattern = keyword(schemas, "pattern");
-    add(pointer,
-        pattern ? "must match the pattern " + pattern->dump() : "does not match the pattern");
-  } else if (starts_with(text, "Value should be a multiple of")) {
-    const json* divisor = keyword(schemas, "multipleOf");
-    add(pointer,
-        "must be a multiple of " + (divisor ? format_value(*divisor) : trailing_number(text)));
-  } else if (starts_with(text, "Elements at indexes")) {
-    add(pointer, "items must be unique");
-  } else if (starts_with(text, "Failed to validate against any schemas allowed by anyOf") ||
-             starts_with(text, "Failed to validate against any child schemas allowed by oneOf")) {
-    add(pointer, "does not match any of the allowed forms");
-  } else if (starts_with(text, "Failed to validate against exactly one child schema")) {
-    add(pointer, "matches more than one of the allowed forms");
-  } else if (starts_with(text, "Target should not validate")) {
-    add(pointer, "matches a form that is not allowed");
-  } else {
-    add(pointer, text);
+    if (problems.size() > before) continue;
+    bool inner = false;
+    for (const auto& other : places) inner = inner || inside(other.first, tokens);
+    if (inner) continue;
+    std::string keywords;
+    for (const std::string& k : unchecked)
+      keywords += (keywords.empty() ? "\"" : ", \"") + k + "\"";
+    problems.push_back(Problem{file, pointer,
+                               keywords.empty() ? "does not match the schema: " + description
+                                                : "does not satisfy the schema's " + keywords});
   }
+  return problems;
 }
 
 /// Drops anyOf/oneOf summaries when a more precise problem sits at or below the same place.
@@ -322,7 +154,7 @@ std::vector<Problem> tidy(std::vector<Problem> problems) {
       bool precise = false;
       for (const Problem& other : problems) {
         precise = precise || (&other != &problem && other.message != problem.message &&
-                              starts_with(other.pointer, problem.pointer));
+                              other.pointer.rfind(problem.pointer, 0) == 0);
       }
       if (precise) continue;
     }
@@ -366,11 +198,7 @@ std::vector<Problem> validate_json(const json& document, const json& schema,
   valijson::adapters::NlohmannJsonAdapter adapter(document);
   valijson::ValidationResults results;
   if (validator.validate(entry->schema, adapter, &results)) return {};
-  std::vector<Problem> problems;
-  valijson::ValidationResults::Error error;
-  while (results.popError(error)) {
-    translate(error, document, entry->document, file, base_pointer, &problems);
-  }
+  std::vector<Problem> problems = describe(results, document, entry->document, file, base_pointer);
   return tidy(std::move(problems));
 }
 

@@ -32,52 +32,6 @@ void expand(const json& root, const json& node, int depth, std::vector<const jso
   }
 }
 
-/// The subschemas for one step into a value (object key or array index).
-void step(const json& root, const json& schema, const json& value, const std::string& token,
-          std::vector<const json*>* out) {
-  if (value.is_object()) {
-    bool matched = false;
-    const auto properties = schema.find("properties");
-    if (properties != schema.end() && properties->is_object() && properties->contains(token)) {
-      expand(root, properties->at(token), 0, out);
-      matched = true;
-    }
-    const auto patterns = schema.find("patternProperties");
-    if (patterns != schema.end() && patterns->is_object()) {
-      for (const auto& item : patterns->items()) {
-        try {
-          if (std::regex_search(token, std::regex(item.key()))) {
-            expand(root, item.value(), 0, out);
-            matched = true;
-          }
-        } catch (const std::regex_error&) {
-        }
-      }
-    }
-    const auto additional = schema.find("additionalProperties");
-    if (!matched && additional != schema.end()) expand(root, *additional, 0, out);
-  } else if (value.is_array()) {
-    const auto items = schema.find("items");
-    if (items == schema.end()) return;
-    if (items->is_object()) {
-      expand(root, *items, 0, out);
-    } else if (items->is_array()) {
-      std::size_t index = 0;
-      try {
-        index = std::stoul(token);
-      } catch (const std::exception&) {
-        return;
-      }
-      if (index < items->size()) {
-        expand(root, (*items)[index], 0, out);
-      } else {
-        const auto additional = schema.find("additionalItems");
-        if (additional != schema.end()) expand(root, *additional, 0, out);
-      }
-    }
-  }
-}
-
 }  // namespace
 
 std::vector<const json*> expand_schema(const json& root, const json& schema) {
@@ -86,30 +40,47 @@ std::vector<const json*> expand_schema(const json& root, const json& schema) {
   return out;
 }
 
-std::vector<const json*> subschemas_at(const json& root, const json& document,
-                                       const std::vector<std::string>& tokens) {
-  std::vector<const json*> current = expand_schema(root, root);
-  const json* value = &document;
-  for (const std::string& token : tokens) {
-    std::vector<const json*> next;
-    for (const json* schema : current) step(root, *schema, *value, token, &next);
-    current = std::move(next);
-    if (value->is_object() && value->contains(token)) {
-      value = &value->at(token);
-    } else if (value->is_array()) {
-      std::size_t index = 0;
-      try {
-        index = std::stoul(token);
-      } catch (const std::exception&) {
-        return {};
+std::vector<const json*> child_schemas(const json& schema, const json& value,
+                                       const std::string& token) {
+  std::vector<const json*> out;
+  if (!schema.is_object()) return out;
+  if (value.is_object()) {
+    const auto properties = schema.find("properties");
+    if (properties != schema.end() && properties->is_object() && properties->contains(token)) {
+      out.push_back(&properties->at(token));
+    }
+    const auto patterns = schema.find("patternProperties");
+    if (patterns != schema.end() && patterns->is_object()) {
+      for (const auto& item : patterns->items()) {
+        try {
+          if (std::regex_search(token, std::regex(item.key()))) out.push_back(&item.value());
+        } catch (const std::regex_error&) {
+        }
       }
-      if (index >= value->size()) return {};
-      value = &(*value)[index];
-    } else {
-      return {};
+    }
+    const auto additional = schema.find("additionalProperties");
+    if (out.empty() && additional != schema.end()) out.push_back(&*additional);
+  } else if (value.is_array()) {
+    const auto items = schema.find("items");
+    if (items == schema.end()) return out;
+    if (!items->is_array()) {
+      out.push_back(&*items);
+      return out;
+    }
+    std::size_t index = 0;
+    try {
+      index = std::stoul(token);
+    } catch (const std::exception&) {
+      return out;
+    }
+    const auto additional = schema.find("additionalItems");
+    if (index < items->size()) {
+      out.push_back(&(*items)[index]);
+    } else if (additional != schema.end()) {
+      out.push_back(&*additional);
     }
   }
-  return current;
+  return out;
 }
 
 json fill_defaults(const json& document, const json& schema, const json& root) {

@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// Finds the parts of a JSON Schema that apply at a place in a document (internal).
+/// Finds the parts of a JSON Schema that apply to a value or its children (internal).
 
 #include <string>
 #include <vector>
@@ -10,11 +10,13 @@
 
 namespace morphodev::detail {
 
-/// The subschemas (objects) that apply to the value at `tokens` of `document`: local "$ref"s
-/// followed, allOf/anyOf/oneOf/then/else branches included. Empty when the place is unknown.
-std::vector<const nlohmann::json*> subschemas_at(const nlohmann::json& root,
-                                                 const nlohmann::json& document,
-                                                 const std::vector<std::string>& tokens);
+/// The schemas, as written ("$ref" not followed), that the child `token` (object key or array
+/// index) of `value` must match under `schema`: its "properties" entry and every matching
+/// "patternProperties" entry, else "additionalProperties"; "items" or the "items" entry at the
+/// index, else "additionalItems".
+std::vector<const nlohmann::json*> child_schemas(const nlohmann::json& schema,
+                                                 const nlohmann::json& value,
+                                                 const std::string& token);
 
 /// The subschemas that apply to a value described by `schema` (itself included).
 std::vector<const nlohmann::json*> expand_schema(const nlohmann::json& root,

@@ -16,7 +16,10 @@ namespace morphodev {
 /// Validates with valijson (draft 7 as far as valijson goes); one Problem per violation,
 /// pointer = base_pointer + the violation's JSON pointer, message = what was expected, in plain
 /// words (e.g. "expected a number, got a string", "unknown key \"foo\"", "missing required key
-/// \"robot\"", "must be >= 0"). Thread-safe; parsed schemas are cached.
+/// \"robot\"", "must be >= 0"). valijson says where the document fails; the message is worked
+/// out from the schema and the value there, keyword by keyword, never from valijson's wording
+/// (keywords not covered, e.g. "contains", are named: "does not satisfy the schema's
+/// \"contains\""). Thread-safe; parsed schemas are cached.
 /// @throws InputError (file "<schema>") when the schema itself cannot be parsed.
 std::vector<Problem> validate_json(const nlohmann::json& document, const nlohmann::json& schema,
                                    const std::string& file, const std::string& base_pointer = "");
