@@ -135,6 +135,16 @@ TEST_CASE("file kinds are told by $schema, else by keys") {
   CHECK(morphodev::detect_file_kind(json{{"bodies", json::array()}}) == FileKind::kRobot);
   CHECK(morphodev::detect_file_kind(json{{"variants", json::array()}}) == FileKind::kSuite);
   CHECK(morphodev::detect_file_kind(json{{"neurons", json::array()}}) == FileKind::kGenome);
+  CHECK(morphodev::detect_file_kind(json{{"genome", json::object()}}) == FileKind::kGenome);
+  CHECK(morphodev::detect_file_kind(json{{"$schema", "champion.schema.json"}}) ==
+        FileKind::kGenome);
+  // A checkpoint has "seed" and "generation" like an experiment: its format or its own keys win.
+  CHECK(morphodev::detect_file_kind(json{{"format", "morphodev-checkpoint-1"}, {"seed", 1}}) ==
+        FileKind::kCheckpoint);
+  CHECK(morphodev::detect_file_kind(json{{"population", json::object()}, {"seed", 1}}) ==
+        FileKind::kCheckpoint);
+  CHECK(morphodev::detect_file_kind(json{{"$schema", "checkpoint.schema.json"}}) ==
+        FileKind::kCheckpoint);
   CHECK(morphodev::detect_file_kind(json{{"colour", 1}}) == FileKind::kUnknown);
   CHECK(morphodev::detect_file_kind(json::array()) == FileKind::kUnknown);
 }

@@ -44,7 +44,13 @@ FileKind detect_file_kind(const json& document) {
     if (name == "experiment.schema.json") return FileKind::kExperiment;
     if (name == "suite.schema.json") return FileKind::kSuite;
     if (name == "robot.schema.json") return FileKind::kRobot;
-    if (name == "genome.schema.json") return FileKind::kGenome;
+    if (name == "genome.schema.json" || name == "champion.schema.json") return FileKind::kGenome;
+    if (name == "checkpoint.schema.json") return FileKind::kCheckpoint;
+  }
+  const auto format = document.find("format");
+  if ((format != document.end() && *format == result_files::kCheckpointFormat) ||
+      has_any(document, {"population", "wall_seconds", "best_ever"})) {
+    return FileKind::kCheckpoint;
   }
   if (has_any(document, {"bodies", "joints", "controlled_joints", "tracked_point"})) {
     return FileKind::kRobot;
@@ -69,6 +75,8 @@ std::vector<Problem> validate_file(const fs::path& file, const PluginRegistry& p
         return detail::unique_problems(detail::check_suite(document, file, plugins));
       case FileKind::kGenome:
         return check_genome(document, name);
+      case FileKind::kCheckpoint:
+        return result_files::checkpoint_schema_problems(document, name);
       case FileKind::kExperiment: {
         std::vector<Problem> problems;
         detail::parse_experiment_into(document, file, plugins, &problems);
@@ -78,12 +86,14 @@ std::vector<Problem> validate_file(const fs::path& file, const PluginRegistry& p
         break;
     }
     if (!document.is_object()) {
-      return {{name, "", "expected a JSON object (an experiment, suite, robot or genome)"}};
+      return {
+          {name, "", "expected a JSON object (an experiment, suite, robot, genome or checkpoint)"}};
     }
     return {{name, "",
              "cannot tell what this file is: expected an experiment (\"robot\", ...), a suite "
-             "(\"experiments\" or \"base\" + \"variants\"), a robot (\"bodies\", \"joints\") or "
-             "a genome (\"neurons\", \"links\"); a \"$schema\" key names the kind"}};
+             "(\"experiments\" or \"base\" + \"variants\"), a robot (\"bodies\", \"joints\"), "
+             "a genome (\"neurons\", \"links\"), a champion (\"genome\") or a checkpoint "
+             "(\"population\"); a \"$schema\" key names the kind"}};
   } catch (const InputError& e) {
     return e.problems();
   } catch (const std::exception& e) {

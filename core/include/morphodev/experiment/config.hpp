@@ -128,13 +128,13 @@ struct SuiteConfig {
 SuiteConfig load_suite(const std::filesystem::path& file, const PluginRegistry& plugins);
 
 /// Kinds of input file.
-enum class FileKind { kExperiment, kSuite, kRobot, kGenome, kUnknown };
+enum class FileKind { kExperiment, kSuite, kRobot, kGenome, kCheckpoint, kUnknown };
 
 /// The kind of a document: by its "$schema" file name when present, else by its keys.
 FileKind detect_file_kind(const nlohmann::json& document);
 
-/// Every problem of a file of any kind (experiment, suite, robot, genome); never throws for
-/// bad input. An empty result means the file is valid.
+/// Every problem of a file of any kind (experiment, suite, robot, genome or champion.json,
+/// checkpoint.json); never throws for bad input. An empty result means the file is valid.
 std::vector<Problem> validate_file(const std::filesystem::path& file,
                                    const PluginRegistry& plugins);
 
