@@ -2,42 +2,21 @@
 /// development.growth: one morphology parameter goes linearly from a start value to an end
 /// value, reaching it at generation N, then stays (the study's leg growth, 0 -> 0.075 m).
 
+#include <string>
+
 #include "morphodev/plugin.hpp"
 #include "morphodev/schedule.hpp"
 
 namespace {
 
-constexpr const char* kGrowthSchema = R"json({
-  "$schema": "http://json-schema.org/draft-07/schema#",
-  "title": "development.growth parameters",
-  "type": "object",
-  "additionalProperties": false,
-  "properties": {
-    "parameter": {
-      "type": "string",
-      "minLength": 1,
-      "default": "leg_extension",
-      "description": "Name of the robot's morphology parameter that grows"
-    },
-    "start": {
-      "type": "number",
-      "default": 0.0,
-      "description": "Value at generation 0 (robot file units, metres for leg_extension)"
-    },
-    "end": {
-      "type": "number",
-      "default": 0.075,
-      "description": "Value reached at generation N and kept after"
-    },
-    "generations": {
-      "type": "integer",
-      "minimum": 0,
-      "maximum": 1000000000,
-      "default": 60,
-      "description": "N, the generation at which the end value is reached (0: end from the start)"
-    }
-  }
-})json";
+/// The parameters schema: LinearDevelopment's keys with this plugin's defaults.
+const char* schema() {
+  static const std::string text = morphodev::linear_development_schema(
+      {"development.growth parameters", "leg_extension",
+       "Name of the robot's morphology parameter that grows", 0.0,
+       "Value at generation 0 (robot file units, metres for leg_extension)", 0.075});
+  return text.c_str();
+}
 
 /// value(g) = start + (end - start) * min(g / N, 1) for one named morphology parameter.
 class Growth final : public morphodev::LinearDevelopment {
@@ -47,6 +26,6 @@ class Growth final : public morphodev::LinearDevelopment {
 
 }  // namespace
 
-MORPHODEV_REGISTER_PLUGIN(Growth, "development.growth", "1.0.0", kGrowthSchema,
+MORPHODEV_REGISTER_PLUGIN(Growth, "development.growth", "1.0.0", schema(),
                           "A morphology parameter grows linearly from start to end by generation "
                           "N, then stays (default leg_extension 0 -> 0.075 m by generation 60)")

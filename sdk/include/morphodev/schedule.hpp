@@ -54,6 +54,54 @@ void for_each_field(LinearDevelopmentParameters& p, Visitor&& visit) {
   visit("generations", p.schedule.generations);
 }
 
+/// What a LinearDevelopment plugin's schema says of itself: its title, the defaults of
+/// "parameter", "start" and "end", and what they mean for it.
+struct LinearDevelopmentDefaults {
+  /// The schema's title, e.g. "development.growth parameters".
+  const char* title;
+  /// Default morphology parameter name.
+  const char* parameter;
+  /// What that parameter is.
+  const char* parameter_description;
+  /// Default value at generation 0.
+  double start;
+  /// What the start value means.
+  const char* start_description;
+  /// Default value from generation N on.
+  double end;
+};
+
+/// The parameters schema (JSON Schema draft 7 text) of a LinearDevelopment plugin: the four keys
+/// of its field list with their one statement of types and ranges ("parameter" a non-empty
+/// string, "start" and "end" numbers, "generations" an integer 0 to 1e9, default 60), no other
+/// keys, and the plugin's defaults and descriptions.
+inline std::string linear_development_schema(const LinearDevelopmentDefaults& d) {
+  using nlohmann::ordered_json;
+  ordered_json properties;
+  properties["parameter"] = {{"type", "string"},
+                             {"minLength", 1},
+                             {"default", d.parameter},
+                             {"description", d.parameter_description}};
+  properties["start"] = {
+      {"type", "number"}, {"default", d.start}, {"description", d.start_description}};
+  properties["end"] = {{"type", "number"},
+                       {"default", d.end},
+                       {"description", "Value reached at generation N and kept after"}};
+  properties["generations"] = {
+      {"type", "integer"},
+      {"minimum", 0},
+      {"maximum", 1000000000},
+      {"default", 60},
+      {"description",
+       "N, the generation at which the end value is reached (0: end from the start)"}};
+  return ordered_json{{"$schema", "http://json-schema.org/draft-07/schema#"},
+                      {"title", d.title},
+                      {"type", "object"},
+                      {"additionalProperties", false},
+                      {"properties", properties}}
+      .dump(2);
+}
+
 /// A development strategy that drives one named morphology parameter along a LinearSchedule,
 /// read from the plugin parameters "parameter", "start", "end" and "generations". A plugin
 /// derives from it; its schema states the names' types, ranges and defaults.

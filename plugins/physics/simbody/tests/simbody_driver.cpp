@@ -1,5 +1,5 @@
-// Measures physics.simbody on the hand-built quadruped: settled height and cost per 3 s
-// evaluation (30 control steps of 100 ms, 20 physics steps of 5 ms each).
+// Measures physics.simbody on the conformance suite's hand-built quadruped: settled height and
+// cost per 3 s evaluation (30 control steps of 100 ms, 20 physics steps of 5 ms each).
 // Usage: simbody_driver [extension] [evaluations] [params-json]
 #include <chrono>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "quadruped_fixture.hpp"
+#include "robot_fixtures.hpp"
 #include "simbody_backend.hpp"
 
 int main(int argc, char** argv) {
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   const nlohmann::json params =
       argc > 3 ? nlohmann::json::parse(argv[3]) : nlohmann::json::object();
   const simbody::SimbodyBackend backend(params);
-  const RobotInstance robot = simbody::testing::quadruped(extension);
+  const RobotInstance robot = conformance::quadruped(extension);
   const PhysicsSettings settings;
   double height = 0.0, x = 0.0;
   bool sane = true;

@@ -7,7 +7,7 @@
 
 #include "morphodev/errors.hpp"
 #include "morphodev/io/json_schema.hpp"
-#include "quadruped_fixture.hpp"
+#include "robot_fixtures.hpp"
 #include "simbody_backend.hpp"
 #include "simbody_parameters.hpp"
 
@@ -21,7 +21,7 @@ namespace {
 // Runs the quadruped for `control_steps` 100 ms control steps of a sine gait.
 Observation gait(const nlohmann::json& params, int control_steps) {
   const SimbodyBackend backend(params);
-  const RobotInstance robot = morphodev::simbody::testing::quadruped(0.0375);
+  const RobotInstance robot = morphodev::conformance::quadruped(0.0375);
   auto sim = backend.create(robot, PhysicsSettings{});
   std::vector<double> targets(robot.controlled.size());
   for (int k = 0; k < control_steps; ++k) {
@@ -106,7 +106,7 @@ TEST_CASE("Simbody's SmoothSphereHalfSpaceForce contact stands the quadruped too
           "[simbody][contact]") {
   const Observation o = gait({{"contact_model", "smooth_sphere_half_space"}}, 0);
   const SimbodyBackend backend(nlohmann::json{{"contact_model", "smooth_sphere_half_space"}});
-  const RobotInstance robot = morphodev::simbody::testing::quadruped(0.0);
+  const RobotInstance robot = morphodev::conformance::quadruped(0.0);
   auto sim = backend.create(robot, PhysicsSettings{});
   sim->set_targets(std::vector<double>(robot.controlled.size(), 0.0));
   for (int i = 0; i < 400; ++i) sim->step();
@@ -117,6 +117,6 @@ TEST_CASE("Simbody's SmoothSphereHalfSpaceForce contact stands the quadruped too
 
 TEST_CASE("a wrong number of targets is refused", "[simbody][targets]") {
   const SimbodyBackend backend(nlohmann::json::object());
-  auto sim = backend.create(morphodev::simbody::testing::quadruped(0.0), PhysicsSettings{});
+  auto sim = backend.create(morphodev::conformance::quadruped(0.0), PhysicsSettings{});
   CHECK_THROWS_AS(sim->set_targets({0.0, 0.0}), std::invalid_argument);
 }
