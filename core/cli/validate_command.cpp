@@ -1,7 +1,7 @@
 /// @file
-/// `morphodev validate FILE...`: checks experiments, suites, robots and genomes without running
-/// anything. Prints "FILE: ok" for each valid file; otherwise one line per problem on stderr,
-/// "FILE: /json/pointer: what was expected", and exits 2.
+/// `morphodev validate FILE...`: checks experiments, suites, robots, genomes, champions and
+/// checkpoints without running anything. Prints "FILE: ok" for each valid file; otherwise one line
+/// per problem on stderr, "FILE: /json/pointer: what was expected", and exits 2.
 
 #include <iostream>
 #include <memory>
@@ -17,7 +17,9 @@ namespace morphodev::cli {
 void add_validate_command(CLI::App& app, Action& action) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
-      "validate", "Check experiment, suite, robot and genome files (exit 0 valid, 2 invalid)");
+      "validate",
+      "Check experiment, suite, robot, genome, champion and checkpoint files (exit 0 valid, 2 "
+      "invalid)");
   command->add_option("FILE", *files, "Files to check")->required();
   command->callback([files, &action] {
     action = [files] {
