@@ -30,3 +30,12 @@ set(MORPHODEV_ACTIVE_SANITIZERS "${MORPHODEV_SANITIZE}")
 if(MORPHODEV_FUZZ)
   set(MORPHODEV_ACTIVE_SANITIZERS "address,undefined")
 endif()
+
+# Environment for tests that start mpirun (no plugin path from outside). Under ASan without
+# leak detection: Open MPI leaves its own allocations at MPI_Finalize, in components it has
+# unloaded by then, so no leak suppression can name them (docs/reliability.md, "Sanitizers");
+# address errors and undefined behaviour still fail the test.
+set(MORPHODEV_MPI_TEST_ENVIRONMENT "MORPHODEV_PLUGIN_PATH=")
+if(MORPHODEV_ACTIVE_SANITIZERS MATCHES "address")
+  list(APPEND MORPHODEV_MPI_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()

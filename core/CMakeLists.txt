@@ -22,6 +22,10 @@ target_link_libraries(morphodev_core
   PUBLIC morphodev::sdk
   PRIVATE Boost::filesystem valijson TBB::tbb ${CMAKE_DL_LIBS})
 target_compile_options(morphodev_core PRIVATE ${MORPHODEV_WARNINGS})
+# A sanitized core needs the sanitizer's runtime in every program that links it, installed too.
+if(MORPHODEV_ACTIVE_SANITIZERS)
+  target_link_options(morphodev_core INTERFACE -fsanitize=${MORPHODEV_ACTIVE_SANITIZERS})
+endif()
 target_compile_definitions(morphodev_core PRIVATE
   MORPHODEV_BUILD_PLUGIN_DIR="${MORPHODEV_BUILD_PLUGIN_DIR}"
   MORPHODEV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${MORPHODEV_PLUGIN_INSTALL_DIR}"

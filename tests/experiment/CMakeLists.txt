@@ -13,14 +13,8 @@ if(MORPHODEV_WITH_MPI)
   add_test(NAME experiment:mpi_equals_single_process
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:morphodev>
             ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.json ${CMAKE_CURRENT_BINARY_DIR}/mpi ${MPIEXEC_EXECUTABLE})
-  set(mpi_environment "MORPHODEV_PLUGIN_PATH=")
-  if(MORPHODEV_ACTIVE_SANITIZERS MATCHES "address")
-    # Open MPI leaves its own allocations at MPI_Finalize, in components it has unloaded by
-    # then (docs/reliability.md, "Sanitizers"); address errors still fail the test.
-    list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-  endif()
   set_tests_properties(experiment:mpi_equals_single_process PROPERTIES
-    ENVIRONMENT "${mpi_environment}" PROCESSORS 2)
+    ENVIRONMENT "${MORPHODEV_MPI_TEST_ENVIRONMENT}" PROCESSORS 2)
 endif()
 
 # Results re-evaluate on the robot recorded in OUT/experiment.json after the robot file changes.

@@ -16,6 +16,15 @@ foreach(signal INT TERM)
   reliability_script(sig${signal} signal_stop.sh ${reliability_data}/long.json
     ${reliability_work}/sig${signal} ${signal})
 endforeach()
+if(MORPHODEV_WITH_MPI)
+  # The same signals sent to mpirun with 2 ranks on loopback.
+  foreach(signal INT TERM)
+    reliability_script(mpi_sig${signal} mpi_signal_stop.sh ${reliability_data}/long.json
+      ${reliability_work}/mpi_sig${signal} ${MPIEXEC_EXECUTABLE} ${signal})
+    set_tests_properties(reliability:mpi_sig${signal} PROPERTIES PROCESSORS 2
+      ENVIRONMENT "${MORPHODEV_MPI_TEST_ENVIRONMENT}")
+  endforeach()
+endif()
 reliability_script(damaged_results damaged_results.sh
   ${PROJECT_SOURCE_DIR}/tests/experiment/data/tiny.json ${reliability_data}/two.json
   ${reliability_work}/damaged_results)
