@@ -26,6 +26,23 @@ int ContactForce::add_box(const ContactBox& box) {
   return static_cast<int>(boxes_.size()) - 1;
 }
 
+template <class Visit>
+bool ContactForce::ground_contacts(const SimTK::State& state, const BodySpheres& group,
+                                   Visit&& visit) const {
+  const double r = material_.radius;
+  const SimTK::Transform& x = group.body.getBodyTransform(state);
+  const SimTK::SpatialVec* v = nullptr;  // read once, for the first sphere that touches
+  for (const SimTK::Vec3& centre : group.centres) {
+    const SimTK::Vec3 arm = x.R() * centre;  // centre relative to body origin, ground frame
+    const double depth = r - (x.p()[2] + arm[2]);
+    if (depth <= 0.0) continue;
+    if (v == nullptr) v = &group.body.getBodyVelocity(state);
+    const SimTK::Vec3 contact_arm = arm - SimTK::Vec3(0, 0, r);
+    visit(depth, contact_arm, SimTK::Vec3((*v)[1] + (*v)[0] % contact_arm));
+  }
+  return v != nullptr;
+}
+
 void ContactForce::self_contacts(const SimTK::State& state, std::vector<SelfContact>& out) const {
   out.clear();
   const double r = material_.radius;
@@ -72,8 +89,8 @@ void ContactForce::self_contacts(const SimTK::State& state, std::vector<SelfCont
 SimTK::Vec3 ContactForce::force(double depth, const SimTK::Vec3& normal,
                                 const SimTK::Vec3& velocity) const {
   const double rate = -dot(velocity, normal);
-  const double f = std::max(
-      0.0, hertz_ * depth * std::sqrt(depth) * (1.0 + 1.5 * material_.dissipation * rate));
+  const double f =
+      std::max(0.0, hertz_ * depth * std::sqrt(depth) * (1.0 + 1.5 * material_.dissipation * rate));
   SimTK::Vec3 total = f * normal;
   const SimTK::Vec3 slip_velocity = velocity - dot(velocity, normal) * normal;
   const double slip = slip_velocity.norm();
@@ -94,42 +111,37 @@ void ContactForce::calcForce(const SimTK::State& state,
     for (const SelfContact& c : scratch_) {
       const SimTK::MobilizedBody& a = boxes_[static_cast<size_t>(c.sphere_box)].body;
       const SimTK::MobilizedBody& b = boxes_[static_cast<size_t>(c.box)].body;
-      const SimTK::Vec3 va = a.findStationVelocityInGround(state, a.findStationAtGroundPoint(state, c.point));
-      const SimTK::Vec3 vb = b.findStationVelocityInGround(state, b.findStationAtGroundPoint(state, c.point));
+      const SimTK::Vec3 va =
+          a.findStationVelocityInGround(state, a.findStationAtGroundPoint(state, c.point));
+      const SimTK::Vec3 vb =
+          b.findStationVelocityInGround(state, b.findStationAtGroundPoint(state, c.point));
       const SimTK::Vec3 f = force(c.depth, c.normal, va - vb);
       a.applyForceToBodyPoint(state, a.findStationAtGroundPoint(state, c.point), f, body_forces);
       b.applyForceToBodyPoint(state, b.findStationAtGroundPoint(state, c.point), -f, body_forces);
     }
   }
-  const double r = material_.radius;
   for (const BodySpheres& group : spheres_) {
-    const SimTK::Transform& x = group.body.getBodyTransform(state);
-    const SimTK::SpatialVec* v = nullptr;
     SimTK::SpatialVec total(SimTK::Vec3(0), SimTK::Vec3(0));
-    for (const SimTK::Vec3& centre : group.centres) {
-      const SimTK::Vec3 arm = x.R() * centre;  // centre relative to body origin, ground frame
-      const double depth = r - (x.p()[2] + arm[2]);
-      if (depth <= 0.0) continue;
-      if (v == nullptr) v = &group.body.getBodyVelocity(state);
-      const SimTK::Vec3 contact_arm = arm - SimTK::Vec3(0, 0, r);
-      const SimTK::Vec3 velocity = (*v)[1] + (*v)[0] % contact_arm;
-      const double rate = -velocity[2];
-      const double normal = std::max(
-          0.0, hertz_ * depth * std::sqrt(depth) * (1.0 + 1.5 * material_.dissipation * rate));
-      if (normal == 0.0) continue;
-      SimTK::Vec3 force(0, 0, normal);
-      const double slip = std::sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1]);
-      if (slip > 0.0) {
-        const double friction =
-            normal * (material_.friction * std::min(slip / material_.transition_velocity, 1.0) +
-                      material_.viscous_friction * slip);
-        force[0] = -friction * velocity[0] / slip;
-        force[1] = -friction * velocity[1] / slip;
-      }
-      total[0] += contact_arm % force;
-      total[1] += force;
-    }
-    if (v != nullptr) body_forces[group.body.getMobilizedBodyIndex()] += total;
+    const bool touching = ground_contacts(
+        state, group,
+        [&](double depth, const SimTK::Vec3& contact_arm, const SimTK::Vec3& velocity) {
+          const double rate = -velocity[2];
+          const double normal = std::max(
+              0.0, hertz_ * depth * std::sqrt(depth) * (1.0 + 1.5 * material_.dissipation * rate));
+          if (normal == 0.0) return;
+          SimTK::Vec3 force(0, 0, normal);
+          const double slip = std::sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1]);
+          if (slip > 0.0) {
+            const double friction =
+                normal * (material_.friction * std::min(slip / material_.transition_velocity, 1.0) +
+                          material_.viscous_friction * slip);
+            force[0] = -friction * velocity[0] / slip;
+            force[1] = -friction * velocity[1] / slip;
+          }
+          total[0] += contact_arm % force;
+          total[1] += force;
+        });
+    if (touching) body_forces[group.body.getMobilizedBodyIndex()] += total;
   }
 }
 
@@ -158,41 +170,34 @@ void ContactForce::linearize(const SimTK::State& state, std::vector<ContactJacob
       j.normal = c.normal;
       j.normal_stiffness = 1.5 * hertz_ * sqrt_depth * scale;
       j.normal_damping = 1.5 * material_.dissipation * elastic;
-      j.tangent_damping =
-          elastic * scale *
-          (material_.friction / std::max(slip, material_.transition_velocity) +
-           material_.viscous_friction);
+      j.tangent_damping = elastic * scale *
+                          (material_.friction / std::max(slip, material_.transition_velocity) +
+                           material_.viscous_friction);
       out.push_back(j);
     }
   }
-  const double r = material_.radius;
   for (const BodySpheres& group : spheres_) {
-    const SimTK::Transform& x = group.body.getBodyTransform(state);
-    const SimTK::SpatialVec* v = nullptr;
-    for (const SimTK::Vec3& centre : group.centres) {
-      const SimTK::Vec3 arm = x.R() * centre;
-      const double depth = r - (x.p()[2] + arm[2]);
-      if (depth <= 0.0) continue;
-      if (v == nullptr) v = &group.body.getBodyVelocity(state);
-      const SimTK::Vec3 contact_arm = arm - SimTK::Vec3(0, 0, r);
-      const SimTK::Vec3 velocity = (*v)[1] + (*v)[0] % contact_arm;
-      const double rate = -velocity[2];
-      const double scale = 1.0 + 1.5 * material_.dissipation * rate;
-      if (scale <= 0.0) continue;
-      const double sqrt_depth = std::sqrt(depth);
-      const double elastic = hertz_ * depth * sqrt_depth;
-      const double normal = elastic * scale;
-      const double slip = std::sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1]);
-      ContactJacobian j;
-      j.body = group.body.getMobilizedBodyIndex();
-      j.station = ~x.R() * contact_arm;
-      j.normal_stiffness = 1.5 * hertz_ * sqrt_depth * scale;
-      j.normal_damping = 1.5 * material_.dissipation * elastic;
-      j.tangent_damping =
-          normal * (material_.friction / std::max(slip, material_.transition_velocity) +
-                    material_.viscous_friction);
-      out.push_back(j);
-    }
+    const SimTK::Rotation& rotation = group.body.getBodyTransform(state).R();
+    ground_contacts(
+        state, group,
+        [&](double depth, const SimTK::Vec3& contact_arm, const SimTK::Vec3& velocity) {
+          const double rate = -velocity[2];
+          const double scale = 1.0 + 1.5 * material_.dissipation * rate;
+          if (scale <= 0.0) return;
+          const double sqrt_depth = std::sqrt(depth);
+          const double elastic = hertz_ * depth * sqrt_depth;
+          const double normal = elastic * scale;
+          const double slip = std::sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1]);
+          ContactJacobian j;
+          j.body = group.body.getMobilizedBodyIndex();
+          j.station = ~rotation * contact_arm;
+          j.normal_stiffness = 1.5 * hertz_ * sqrt_depth * scale;
+          j.normal_damping = 1.5 * material_.dissipation * elastic;
+          j.tangent_damping =
+              normal * (material_.friction / std::max(slip, material_.transition_velocity) +
+                        material_.viscous_friction);
+          out.push_back(j);
+        });
   }
 }
 

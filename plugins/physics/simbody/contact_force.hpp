@@ -114,6 +114,11 @@ class ContactForce final : public SimTK::Force::Custom::Implementation {
   };
   /// Every sphere-box penetration of the allowed pairs in this state (realised to Position).
   void self_contacts(const SimTK::State& state, std::vector<SelfContact>& out) const;
+  /// Calls visit(depth, contact_arm, velocity) for every sphere of the group below the ground
+  /// plane: its penetration, the contact point relative to the body origin (ground frame) and
+  /// that point's velocity; returns whether any sphere touched (realised to Velocity).
+  template <class Visit>
+  bool ground_contacts(const SimTK::State& state, const BodySpheres& group, Visit&& visit) const;
   /// Hertz, Hunt-Crossley and friction force on the sphere for a penetration depth, normal and
   /// relative velocity at the contact point.
   SimTK::Vec3 force(double depth, const SimTK::Vec3& normal, const SimTK::Vec3& velocity) const;
