@@ -20,36 +20,19 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 include("${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/plugin_listing.cmake")
 
 run("install morphodev" ${CMAKE_COMMAND} --install "${MORPHODEV_BUILD_DIR}" --prefix "${prefix}")
 
 configure("configure the example" "${EXAMPLE_SOURCE_DIR}" "${example_build}")
 run("build the example" ${CMAKE_COMMAND} --build "${example_build}")
 
-# Runs the installed morphodev plugins --json with MORPHODEV_PLUGIN_PATH=<path>; sets <out_var>.
-function(list_plugins plugin_path out_var)
-  execute_process(
-    COMMAND ${CMAKE_COMMAND} -E env "MORPHODEV_PLUGIN_PATH=${plugin_path}"
-            "${prefix}/bin/morphodev" plugins --json
-    RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "morphodev plugins --json failed (${code}):\n${out}\n${err}")
-  endif()
-  set(${out_var} "${out}" PARENT_SCOPE)
-endfunction()
-
 # The library of plugin <name> in the JSON listing, or "" when absent.
 function(library_of json name out_var)
   set(library "")
-  string(JSON count LENGTH "${json}" plugins)
-  if(count GREATER 0)
-    math(EXPR last "${count} - 1")
-    foreach(i RANGE ${last})
-      string(JSON plugin_name GET "${json}" plugins ${i} name)
-      if(plugin_name STREQUAL name)
-        string(JSON library GET "${json}" plugins ${i} library)
-      endif()
-    endforeach()
+  plugin_index("${json}" ${name} i)
+  if(i GREATER_EQUAL 0)
+    string(JSON library GET "${json}" plugins ${i} library)
   endif()
   set(${out_var} "${library}" PARENT_SCOPE)
 endfunction()
@@ -63,7 +46,7 @@ function(expect_under name library folder)
   endif()
 endfunction()
 
-list_plugins("${example_build}" listing)
+morphodev_plugins("${prefix}/bin/morphodev" "${example_build}" listing err --json)
 library_of("${listing}" development.step step_library)
 expect_under(development.step "${step_library}" "${example_build}")
 foreach(builtin development.none development.growth development.motion_range
@@ -74,7 +57,7 @@ endforeach()
 message(STATUS "development.step found in the example build: ${step_library}")
 
 run("install the example" ${CMAKE_COMMAND} --install "${example_build}" --prefix "${prefix}")
-list_plugins("" listing)
+morphodev_plugins("${prefix}/bin/morphodev" "" listing err --json)
 library_of("${listing}" development.step step_library)
 expect_under(development.step "${step_library}" "${prefix}")
 message(STATUS "development.step found installed: ${step_library}")

@@ -7,37 +7,7 @@
 #   broken library is listed as refused with its file and a reason (JSON "refused", stderr in the
 #   text form), and the good fixture and the built-ins are still listed.
 cmake_minimum_required(VERSION 3.21)
-
-function(run_plugins plugin_path format out_var err_var)
-  set(args plugins)
-  if(format STREQUAL "json")
-    list(APPEND args --json)
-  endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env "MORPHODEV_PLUGIN_PATH=${plugin_path}"
-                          "${MORPHODEV}" ${args}
-                  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "morphodev ${args} exited with ${code}:\n${out}\n${err}")
-  endif()
-  set(${out_var} "${out}" PARENT_SCOPE)
-  set(${err_var} "${err}" PARENT_SCOPE)
-endfunction()
-
-# Sets <out_var> to the index of plugin <name> in the listing, or -1.
-function(plugin_index json name out_var)
-  set(found -1)
-  string(JSON count LENGTH "${json}" plugins)
-  if(count GREATER 0)
-    math(EXPR last "${count} - 1")
-    foreach(i RANGE ${last})
-      string(JSON plugin_name GET "${json}" plugins ${i} name)
-      if(plugin_name STREQUAL name)
-        set(found ${i})
-      endif()
-    endforeach()
-  endif()
-  set(${out_var} ${found} PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../support/plugin_listing.cmake")
 
 # Checks plugin <name> is listed with <kind>, a version, an existing library and <params>.
 function(expect_plugin json name kind)
@@ -82,13 +52,13 @@ function(expect_builtins json)
 endfunction()
 
 if(CASE STREQUAL "builtins")
-  run_plugins("" json listing err)
+  morphodev_plugins("${MORPHODEV}" "" listing err --json)
   expect_builtins("${listing}")
   string(JSON search_count LENGTH "${listing}" search_path)
   if(search_count LESS 1)
     message(FATAL_ERROR "empty search_path")
   endif()
-  run_plugins("" text out err)
+  morphodev_plugins("${MORPHODEV}" "" out err)
   foreach(name development.none development.growth development.motion_range
                fitness.forward_distance)
     string(FIND "${out}" "${name} " at)
@@ -104,7 +74,7 @@ elseif(CASE STREQUAL "fixtures")
   # Accepted: good, throws and one of the two duplicates; every other .so file is refused.
   math(EXPR expected_refusals "${library_count} - 3")
 
-  run_plugins("${plugin_path}" json listing err)
+  morphodev_plugins("${MORPHODEV}" "${plugin_path}" listing err --json)
   expect_builtins("${listing}")
   expect_plugin("${listing}" development.fixture_good development value)
   string(JSON refused LENGTH "${listing}" refused)
@@ -124,7 +94,7 @@ elseif(CASE STREQUAL "fixtures")
     message(STATUS "refused: ${reason}")
   endforeach()
 
-  run_plugins("${plugin_path}" text out err)
+  morphodev_plugins("${MORPHODEV}" "${plugin_path}" out err)
   string(REGEX MATCHALL "morphodev plugins: refused " lines "${err}")
   list(LENGTH lines text_refusals)
   if(NOT text_refusals EQUAL refused)
