@@ -8,6 +8,7 @@ add_library(morphodev_physics_ode_impl STATIC
   src/ode_runtime.cpp
   src/body_groups.cpp
   src/collision_filter.cpp
+  src/ode_model.cpp
   src/ode_simulation.cpp
   src/ode_bare_loop.cpp)
 target_include_directories(morphodev_physics_ode_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -7,7 +7,7 @@
 #include <ode/ode.h>
 
 #include "body_groups.hpp"
-#include "collision_filter.hpp"
+#include "ode_model.hpp"
 #include "ode_runtime.hpp"
 
 namespace morphodev::ode {
@@ -74,13 +74,7 @@ Vec3 bare_evaluation(const RobotInstance& robot, const OdeParameters& p, const R
   dThreadingImplementationID threading = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
                                        threading);
-  dWorldSetGravity(world, 0.0, 0.0, run.settings.gravity);
-  dWorldSetERP(world, p.erp);
-  dWorldSetCFM(world, p.cfm);
-  dWorldSetQuickStepNumIterations(world, p.solver_iterations);
-  dWorldSetQuickStepW(world, p.sor);
-  dWorldSetContactSurfaceLayer(world, p.contact_surface_layer);
-  dWorldSetAutoDisableFlag(world, 0);
+  configure_world(world, p, run.settings.gravity);
   dSpaceID space = dSimpleSpaceCreate(nullptr);
   Contacts c;
   c.world = world;
@@ -95,90 +89,10 @@ Vec3 bare_evaluation(const RobotInstance& robot, const OdeParameters& p, const R
   c.buffer.resize(static_cast<size_t>(p.max_contacts));
   c.robot = &robot;
 
-  // Bodies: one per group, mass of its members about the group frame at its centre of mass.
-  std::vector<dBodyID> bodies;
-  for (const BodyGroup& g : groups.groups) {
-    dMass total;
-    dMassSetZero(&total);
-    for (int b : g.bodies) {
-      const BodyInstance& body = robot.bodies[static_cast<size_t>(b)];
-      const GroupMember& m = groups.members[static_cast<size_t>(b)];
-      const InertiaTensor i = body_inertia(body);
-      dMass mb;
-      dMassSetParameters(&mb, body.mass, 0.0, 0.0, 0.0, i[0], i[1], i[2], i[3], i[4], i[5]);
-      if (!m.is_frame) {
-        dMatrix3 r;
-        const dQuaternion q{m.rotation[0], m.rotation[1], m.rotation[2], m.rotation[3]};
-        dRfromQ(r, q);
-        dMassRotate(&mb, r);
-        dMassTranslate(&mb, m.offset[0], m.offset[1], m.offset[2]);
-      }
-      dMassAdd(&total, &mb);
-    }
-    dMassTranslate(&total, -total.c[0], -total.c[1], -total.c[2]);
-    total.c[0] = total.c[1] = total.c[2] = 0.0;
-    dBodyID body = dBodyCreate(world);
-    dBodySetMass(body, &total);
-    dBodySetPosition(body, g.pose.position[0], g.pose.position[1], g.pose.position[2]);
-    const dQuaternion q{g.pose.orientation[0], g.pose.orientation[1], g.pose.orientation[2],
-                        g.pose.orientation[3]};
-    dBodySetQuaternion(body, q);
-    dBodySetLinearVel(body, g.initial_velocity[0], g.initial_velocity[1], g.initial_velocity[2]);
-    dBodySetAutoDisableFlag(body, 0);
-    bodies.push_back(body);
-  }
-  // Geoms: every body that touches the ground or (with self-collision) another body.
-  std::vector<dGeomID> geoms;
-  for (size_t b = 0; b < robot.bodies.size(); ++b) {
-    const BodyInstance& body = robot.bodies[b];
-    if (!body.collides_with_ground && !robot.self_collision) continue;
-    const GroupMember& m = groups.members[b];
-    dGeomID geom = body.shape == BodyShape::kCylinder
-                       ? dCreateCylinder(space, body.size[0] / 2.0, body.size[2])
-                       : dCreateBox(space, body.size[0], body.size[1], body.size[2]);
-    dGeomSetBody(geom, bodies[static_cast<size_t>(m.group)]);
-    if (!m.is_frame) {
-      dGeomSetOffsetPosition(geom, m.offset[0], m.offset[1], m.offset[2]);
-      const dQuaternion q{m.rotation[0], m.rotation[1], m.rotation[2], m.rotation[3]};
-      dGeomSetOffsetQuaternion(geom, q);
-    }
-    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::uintptr_t>(c.body_of_geom.size())));
-    c.body_of_geom.push_back(static_cast<int>(b));
-    geoms.push_back(geom);
-  }
-  filter_self_collision_pairs(robot, geoms, c.body_of_geom);
-  // Joints: fixed, hinge (stops inside +-pi only) or slider; body 1 is the child.
-  std::vector<dJointID> joints(robot.joints.size(), nullptr);
-  for (size_t j = 0; j < robot.joints.size(); ++j) {
-    if (groups.merged_joint[j]) continue;
-    const JointInstance& joint = robot.joints[j];
-    dBodyID parent =
-        bodies[static_cast<size_t>(groups.members[static_cast<size_t>(joint.parent)].group)];
-    dBodyID child =
-        bodies[static_cast<size_t>(groups.members[static_cast<size_t>(joint.child)].group)];
-    dJointID id;
-    if (joint.locked) {
-      id = dJointCreateFixed(world, nullptr);
-      dJointAttach(id, child, parent);
-      dJointSetFixed(id);
-    } else if (joint.type == JointType::kRevolute) {
-      id = dJointCreateHinge(world, nullptr);
-      dJointAttach(id, child, parent);
-      dJointSetHingeAnchor(id, joint.anchor[0], joint.anchor[1], joint.anchor[2]);
-      dJointSetHingeAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
-      if (joint.lower > -kPi) dJointSetHingeParam(id, dParamLoStop, joint.lower);
-      if (joint.upper < kPi) dJointSetHingeParam(id, dParamHiStop, joint.upper);
-      dJointSetHingeParam(id, dParamStopCFM, 0.0);
-    } else {
-      id = dJointCreateSlider(world, nullptr);
-      dJointAttach(id, child, parent);
-      dJointSetSliderAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
-      if (std::isfinite(joint.lower)) dJointSetSliderParam(id, dParamLoStop, joint.lower);
-      if (std::isfinite(joint.upper)) dJointSetSliderParam(id, dParamHiStop, joint.upper);
-      dJointSetSliderParam(id, dParamStopCFM, 0.0);
-    }
-    joints[j] = id;
-  }
+  // Bodies, geoms and joints as the plugin builds them.
+  const std::vector<dBodyID> bodies = create_bodies(world, robot, groups);
+  create_geoms(space, robot, groups, bodies, c.body_of_geom);
+  const std::vector<dJointID> joints = create_joints(world, robot, groups, bodies);
   // Servos: the controlled joints in controller order, then the held ones (target 0).
   std::vector<Servo> servos;
   const auto add_servo = [&](size_t j) {

@@ -4,8 +4,9 @@
 /// The bare ODE reference loop: one evaluation of a robot written as straight ODE calls in one
 /// function (no Simulation object, no virtual calls, no observations, no sanity checks), with
 /// the same bodies, joints, servos, contacts, parameters and step count as the physics.ode
-/// plugin. Its speed is the limit for the engine, and it reproduces the plugin's trajectory
-/// bit for bit (`morphodev bench physics` checks both).
+/// plugin; the world, bodies, geoms and joints are built by the plugin's own ode_model.hpp. Its
+/// speed is the limit for the engine, and it reproduces the plugin's trajectory bit for bit
+/// (`morphodev bench physics` checks both).
 
 #include <vector>
 

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "collision_filter.hpp"
 #include "morphodev/rotation.hpp"
+#include "ode_model.hpp"
 #include "ode_runtime.hpp"
 
 namespace morphodev::ode {
@@ -104,13 +104,7 @@ OdeSimulation::OdeSimulation(const RobotInstance& robot, const PhysicsSettings& 
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
                                        threading_);
-  dWorldSetGravity(world_, 0.0, 0.0, settings_.gravity);
-  dWorldSetERP(world_, parameters_.erp);
-  dWorldSetCFM(world_, parameters_.cfm);
-  dWorldSetQuickStepNumIterations(world_, parameters_.solver_iterations);
-  dWorldSetQuickStepW(world_, parameters_.sor);
-  dWorldSetContactSurfaceLayer(world_, parameters_.contact_surface_layer);
-  dWorldSetAutoDisableFlag(world_, 0);
+  configure_world(world_, parameters_, settings_.gravity);
   robot_space_ = dSimpleSpaceCreate(nullptr);  // insertion-ordered: deterministic pairs
   ground_ = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
   contact_group_ = dJointGroupCreate(0);
@@ -138,96 +132,16 @@ OdeSimulation::~OdeSimulation() {
 }
 
 void OdeSimulation::build_bodies() {
-  for (const BodyGroup& group : groups_.groups) {
-    dMass total;
-    dMassSetZero(&total);
-    for (int b : group.bodies) {
-      const BodyInstance& body = robot_.bodies[static_cast<size_t>(b)];
-      const GroupMember& member = groups_.members[static_cast<size_t>(b)];
-      dMass m;
-      const InertiaTensor i = body_inertia(body);
-      dMassSetParameters(&m, body.mass, 0.0, 0.0, 0.0, i[0], i[1], i[2], i[3], i[4], i[5]);
-      if (!member.is_frame) {
-        dMatrix3 r;
-        const dQuaternion q{member.rotation[0], member.rotation[1], member.rotation[2],
-                            member.rotation[3]};
-        dRfromQ(r, q);
-        dMassRotate(&m, r);
-        dMassTranslate(&m, member.offset[0], member.offset[1], member.offset[2]);
-      }
-      dMassAdd(&total, &m);
-    }
-    // The frame sits at the centre of mass up to rounding; make it exact for ODE.
-    dMassTranslate(&total, -total.c[0], -total.c[1], -total.c[2]);
-    total.c[0] = total.c[1] = total.c[2] = 0.0;
-    dBodyID body = dBodyCreate(world_);
-    dBodySetMass(body, &total);
-    dBodySetPosition(body, group.pose.position[0], group.pose.position[1], group.pose.position[2]);
-    const dQuaternion q{group.pose.orientation[0], group.pose.orientation[1],
-                        group.pose.orientation[2], group.pose.orientation[3]};
-    dBodySetQuaternion(body, q);
-    dBodySetLinearVel(body, group.initial_velocity[0], group.initial_velocity[1],
-                      group.initial_velocity[2]);
-    dBodySetAutoDisableFlag(body, 0);
-    ode_bodies_.push_back(body);
-  }
-  std::vector<dGeomID> geoms;
+  ode_bodies_ = create_bodies(world_, robot_, groups_);
   std::vector<int> body_of_geom;
-  for (size_t b = 0; b < robot_.bodies.size(); ++b) {
-    const BodyInstance& body = robot_.bodies[b];
-    if (!body.collides_with_ground && !robot_.self_collision) continue;
-    const GroupMember& member = groups_.members[b];
-    dGeomID box = body.shape == BodyShape::kCylinder
-                      ? dCreateCylinder(robot_space_, body.size[0] / 2.0, body.size[2])
-                      : dCreateBox(robot_space_, body.size[0], body.size[1], body.size[2]);
-    dGeomSetBody(box, ode_bodies_[static_cast<size_t>(member.group)]);
-    if (!member.is_frame) {
-      dGeomSetOffsetPosition(box, member.offset[0], member.offset[1], member.offset[2]);
-      const dQuaternion q{member.rotation[0], member.rotation[1], member.rotation[2],
-                          member.rotation[3]};
-      dGeomSetOffsetQuaternion(box, q);
-    }
-    dGeomSetData(box, reinterpret_cast<void*>(static_cast<std::uintptr_t>(geom_info_.size())));
-    geom_info_.push_back(GeomInfo{static_cast<int>(b), body.collides_with_ground});
-    geoms.push_back(box);
-    body_of_geom.push_back(static_cast<int>(b));
+  create_geoms(robot_space_, robot_, groups_, ode_bodies_, body_of_geom);
+  for (int b : body_of_geom) {
+    geom_info_.push_back(GeomInfo{b, robot_.bodies[static_cast<size_t>(b)].collides_with_ground});
   }
-  filter_self_collision_pairs(robot_, geoms, body_of_geom);
 }
 
 void OdeSimulation::build_joints() {
-  ode_joints_.assign(robot_.joints.size(), nullptr);
-  for (size_t j = 0; j < robot_.joints.size(); ++j) {
-    if (groups_.merged_joint[j]) continue;
-    const JointInstance& joint = robot_.joints[j];
-    const int gp = groups_.members[static_cast<size_t>(joint.parent)].group;
-    const int gc = groups_.members[static_cast<size_t>(joint.child)].group;
-    dBodyID parent = ode_bodies_[static_cast<size_t>(gp)];
-    dBodyID child = ode_bodies_[static_cast<size_t>(gc)];
-    dJointID id = nullptr;
-    // Body 1 is the child, so positive positions move the child along or about +axis.
-    if (joint.locked) {
-      id = dJointCreateFixed(world_, nullptr);
-      dJointAttach(id, child, parent);
-      dJointSetFixed(id);
-    } else if (joint.type == JointType::kRevolute) {
-      id = dJointCreateHinge(world_, nullptr);
-      dJointAttach(id, child, parent);
-      dJointSetHingeAnchor(id, joint.anchor[0], joint.anchor[1], joint.anchor[2]);
-      dJointSetHingeAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
-      if (joint.lower > -kPi) dJointSetHingeParam(id, dParamLoStop, joint.lower);
-      if (joint.upper < kPi) dJointSetHingeParam(id, dParamHiStop, joint.upper);
-      dJointSetHingeParam(id, dParamStopCFM, 0.0);  // hard stops, even against the motor
-    } else {
-      id = dJointCreateSlider(world_, nullptr);
-      dJointAttach(id, child, parent);
-      dJointSetSliderAxis(id, joint.axis[0], joint.axis[1], joint.axis[2]);
-      if (std::isfinite(joint.lower)) dJointSetSliderParam(id, dParamLoStop, joint.lower);
-      if (std::isfinite(joint.upper)) dJointSetSliderParam(id, dParamHiStop, joint.upper);
-      dJointSetSliderParam(id, dParamStopCFM, 0.0);
-    }
-    ode_joints_[j] = id;
-  }
+  ode_joints_ = create_joints(world_, robot_, groups_, ode_bodies_);
   const auto make_servo = [&](size_t j) {
     const JointInstance& joint = robot_.joints[j];
     Servo servo;
