@@ -33,6 +33,18 @@ def _legend(ax, experiments):
     ax.legend(handles, labels, loc="lower right", frameon=False)
 
 
+def _save_generation_figure(fig, ax, experiments, colours, title, out_dir, stem):
+    """Finishes a figure of fitness per generation (development ends, axis labels, title, legend)
+    and saves it."""
+    _dev_end_lines(ax, experiments, colours)
+    ax.set_xlabel("Generation")
+    ax.set_ylabel(style.FITNESS_LABEL)
+    ax.set_title(title)
+    _legend(ax, experiments)
+    ax.set_xlim(left=0)
+    return style.save(fig, out_dir, stem)
+
+
 def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
     """Median best fitness per generation across runs, with the 25-75 % band (paper Fig. 2 top)."""
     fig, ax = plt.subplots(figsize=(6.4, 3.2))
@@ -45,13 +57,9 @@ def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
                         linewidth=0)
         ax.plot(bands["generation"], bands["median"], color=c, linewidth=1.4,
                 label=f"{style.label(exp.name)} (n = {len(exp.generations)})")
-    _dev_end_lines(ax, experiments, colours)
-    ax.set_xlabel("Generation")
-    ax.set_ylabel(style.FITNESS_LABEL)
-    ax.set_title("Median best fitness per generation (band: 25–75 % of runs)")
-    _legend(ax, experiments)
-    ax.set_xlim(left=0)
-    return style.save(fig, out_dir, stem)
+    return _save_generation_figure(fig, ax, experiments, colours,
+                                   "Median best fitness per generation (band: 25–75 % of runs)",
+                                   out_dir, stem)
 
 
 #: Conditions whose authors' single run is published (data/paper_2020/STEM_mean_median_best_0.pkl).
@@ -98,13 +106,8 @@ def best_run_curves(experiments, colours, out_dir, stem="best_run_curves"):
             continue
         ax.plot(df["generation"], df["best"], color=colours[exp.name], linewidth=1.2,
                 label=f"{style.label(exp.name)} (run {run}, final {df['best'].iloc[-1]:.2f} m)")
-    _dev_end_lines(ax, experiments, colours)
-    ax.set_xlabel("Generation")
-    ax.set_ylabel(style.FITNESS_LABEL)
-    ax.set_title("Best run of each condition")
-    _legend(ax, experiments)
-    ax.set_xlim(left=0)
-    return style.save(fig, out_dir, stem)
+    return _save_generation_figure(fig, ax, experiments, colours, "Best run of each condition",
+                                   out_dir, stem)
 
 
 def _boxes(ax, groups, colours, rng):
