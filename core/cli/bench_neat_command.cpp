@@ -38,6 +38,7 @@ struct BenchNeatOptions {
   std::string ablate;       // empty: none
   std::string neat_json;    // parameters set over the profile
   std::string champion_test;  // empty: the profile's (tuned: best, neat2002: species)
+  std::string pole_setup;     // empty: the profile's (tuned: gruau, neat2002: neat-code)
 };
 
 /// Paper figures (Stanley & Miikkulainen 2002; docs/study.md#neat-benchmarks).
@@ -133,12 +134,16 @@ int run_task(const BenchNeatOptions& o) {
       !o.champion_test.empty() ? o.champion_test : (o.profile == "tuned" ? "best" : "species");
   const nb::ChampionTest champion =
       champion_test == "best" ? nb::ChampionTest::best : nb::ChampionTest::species;
+  const std::string pole_setup =
+      !o.pole_setup.empty() ? o.pole_setup : (o.profile == "tuned" ? "gruau" : "neat-code");
+  const nb::PoleSetup setup =
+      pole_setup == "gruau" ? nb::gruau_setup() : nb::neat_code_setup();
   std::vector<nb::RunResult> results(static_cast<std::size_t>(runs));
   tbb::parallel_for(0, runs, [&](int r) {
     const std::uint64_t seed = nb::run_seed(o.seed, r);
     results[static_cast<std::size_t>(r)] =
         is_xor ? nb::run_xor(p, seed, max_generations)
-               : nb::run_pole(p, seed, max_generations, velocities, champion);
+               : nb::run_pole(p, seed, max_generations, velocities, champion, setup);
   });
   const Summary s = summarise(results);
   if (o.json) {
@@ -174,6 +179,7 @@ int run_task(const BenchNeatOptions& o) {
                           {"profile", o.profile},
                           {"ablate", o.ablate},
                           {"champion_test", o.task == "pole-nv" ? champion_test : ""},
+                          {"pole_setup", is_xor ? "" : pole_setup},
                           {"parameters", p.to_json()},
                           {"per_run", per_run}};
     std::cout << out.dump(2) << '\n';
@@ -181,11 +187,12 @@ int run_task(const BenchNeatOptions& o) {
   }
   std::printf(
       "NEAT benchmark %s: %d runs, seed %llu, profile %s%s%s, population %d, at most %d "
-      "generations%s%s\n",
+      "generations%s%s%s%s\n",
       o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), o.profile.c_str(),
       o.ablate.empty() ? "" : ", without ", o.ablate.c_str(), p.population_size,
       max_generations, o.task == "pole-nv" ? ", champion test " : "",
-      o.task == "pole-nv" ? champion_test.c_str() : "");
+      o.task == "pole-nv" ? champion_test.c_str() : "", is_xor ? "" : ", pole setup ",
+      is_xor ? "" : pole_setup.c_str());
   row("", "morphodev", "Stanley 2002");
   row("solved runs", std::to_string(s.solved) + "/" + std::to_string(runs),
       is_xor ? "100/100" : "-");
@@ -266,6 +273,11 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
                   "default of the tuned profile) or species (Stanley's NEAT code: the champion "
                   "of the best species not tested since it improved; default of neat2002)")
       ->check(CLI::IsMember({"best", "species"}));
+  cmd->add_option("--pole-setup", options->pole_setup,
+                  "pole, pole-nv: gruau (long pole at 4.5 degrees, bias input 1; default of the "
+                  "tuned profile) or neat-code (Stanley's NEAT code: 0.07 rad, bias input 0.5; "
+                  "default of neat2002)")
+      ->check(CLI::IsMember({"gruau", "neat-code"}));
   cmd->add_option("--neat", options->neat_json,
                   "JSON object of NEAT parameters set over the profile, e.g. "
                   "'{\"mutation_scheme\": \"roulette\"}'");

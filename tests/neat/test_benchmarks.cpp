@@ -29,6 +29,26 @@ TEST_CASE("double pole: a tilted pole falls further without control and the cart
   REQUIRE(std::fabs(cart.state()[2]) > std::fabs(start));
 }
 
+TEST_CASE("double pole: the NEAT code's setup starts nearer upright, so an uncontrolled cart lasts longer") {
+  const bench::PoleSetup code = bench::neat_code_setup();
+  const bench::PoleSetup gruau = bench::gruau_setup();
+  REQUIRE(code.bias_input == 0.5);
+  REQUIRE(gruau.bias_input == 1.0);
+  REQUIRE(DoublePole::start_at(gruau.start_angle) == DoublePole::standard_start());
+  auto steps_to_fail = [](double angle) {
+    DoublePole cart(DoublePole::start_at(angle));
+    REQUIRE(cart.state()[2] == angle);
+    int steps = 0;
+    while (!cart.failed() && steps < 10000) {
+      cart.step(0.5);
+      ++steps;
+    }
+    return steps;
+  };
+  REQUIRE(code.start_angle < gruau.start_angle);
+  REQUIRE(steps_to_fail(code.start_angle) > steps_to_fail(gruau.start_angle));
+}
+
 TEST_CASE("double pole: pushing right accelerates the cart right and tips the poles left") {
   DoublePole cart(DoublePole::State{0, 0, 0, 0, 0, 0});
   cart.step(1.0);

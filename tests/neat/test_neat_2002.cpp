@@ -107,6 +107,69 @@ TEST_CASE("neat 2002: only species of champion_min_species_size keep their champ
   }
 }
 
+TEST_CASE("neat 2002: only species given champion_min_offspring offspring keep their champion") {
+  for (int min_offspring : {0, 5, 6}) {
+    NeatParameters p;
+    p.population_size = 5;
+    p.dynamic_compatibility = false;
+    p.compat_threshold = 1e9;  // one species of 5, which gets all 5 offspring
+    p.crossover_rate = 0.0;
+    p.mutate_add_link_prob = p.mutate_add_neuron_prob = p.mutate_rem_link_prob = 0.0;
+    p.mutate_neuron_biases_prob = 0.0;
+    p.mutate_weights_severe_prob = 0.0;
+    p.weight_mutation_rate = 1.0;  // every mutated child differs from its parent
+    p.champion_min_species_size = 0;
+    p.champion_min_offspring = min_offspring;
+    Population pop(p, 3, 1, 3);
+    for (std::size_t i = 0; i < 5; ++i) pop.set_fitness(i, 1.0 + static_cast<double>(i));
+    const Genome champion = pop.genomes()[4];
+    pop.epoch();
+    const bool kept =
+        std::find(pop.genomes().begin(), pop.genomes().end(), champion) != pop.genomes().end();
+    REQUIRE(kept == (min_offspring <= 5));
+  }
+}
+
+namespace {
+
+/// Links that add-link adds over 200 seeds to a 3-input, 2-output genome with one hidden
+/// neuron (feed-forward pairs still free: output -> output only), recurrent links off.
+std::vector<LinkGene> added_links(bool output_links_recurrent, double new_link_weight_range) {
+  NeatParameters p;
+  p.recurrent_prob = 0.0;
+  p.output_links_recurrent = output_links_recurrent;
+  p.weight_replacement_max_power = 4.0;
+  p.max_weight = 8.0;
+  p.new_link_weight_range = new_link_weight_range;
+  std::vector<LinkGene> added;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    InnovationDatabase db(5);
+    Rng rng(seed);
+    Genome g = Genome::minimal(3, 2, p, db, rng);
+    g.add_hidden_layer(1, p, db, rng);
+    const std::size_t before = g.links().size();
+    g.mutate_add_link(p, db, rng);
+    if (g.links().size() > before) added.push_back(g.links().back());
+  }
+  return added;
+}
+
+}  // namespace
+
+TEST_CASE("neat 2002: output_links_recurrent keeps feed-forward new links off the outputs") {
+  const std::vector<LinkGene> multineat = added_links(false, 0.0);
+  REQUIRE(multineat.size() > 50);  // output -> output links
+  for (const LinkGene& l : multineat) REQUIRE(l.from >= 3);
+  REQUIRE(added_links(true, 0.0).empty());
+}
+
+TEST_CASE("neat 2002: new_link_weight_range sets the range of a new link's weight") {
+  double widest = 0.0;
+  for (const LinkGene& l : added_links(false, 0.0)) widest = std::max(widest, std::fabs(l.weight));
+  REQUIRE(widest > 1.0);  // weight_replacement_max_power 4
+  for (const LinkGene& l : added_links(false, 1.0)) REQUIRE(std::fabs(l.weight) <= 1.0);
+}
+
 TEST_CASE("neat 2002: initial topologies hidden_layer and random") {
   NeatParameters p;
   p.population_size = 30;

@@ -49,13 +49,16 @@ bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innova
     }
     if (has_link(from, to)) continue;
     const bool cycle = loop || reaches(to, from);
-    if (cycle != recurrent) continue;
+    const bool output_link = p.output_links_recurrent && (find_neuron(from)->type == NeuronType::output ||
+                                                          find_neuron(to)->type == NeuronType::output);
+    if ((cycle || output_link) != recurrent) continue;
     LinkGene l;
     l.from = from;
     l.to = to;
     l.innovation = innovations.link_innovation(from, to);
-    l.weight = rng.uniform(-p.weight_replacement_max_power, p.weight_replacement_max_power);
-    l.weight = clamp(l.weight, -p.max_weight, p.max_weight);
+    const double range =
+        p.new_link_weight_range > 0.0 ? p.new_link_weight_range : p.weight_replacement_max_power;
+    l.weight = clamp(rng.uniform(-range, range), -p.max_weight, p.max_weight);
     l.recurrent = cycle;
     add_link(l);
     return true;

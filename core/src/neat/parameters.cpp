@@ -110,6 +110,7 @@ void for_each_field(P& p, V&& v) {
   v("tournament_size", p.tournament_size, 1, 1000000);
   v("elite_fraction", p.elite_fraction, 0.0, 1.0);
   v("champion_min_species_size", p.champion_min_species_size, 0, 1000000);
+  v("champion_min_offspring", p.champion_min_offspring, 0, 1000000);
   v("disabled_gene_inherit_prob", p.disabled_gene_inherit_prob, 0.0, 1.0);
   v("mutation_scheme", p.mutation_scheme);
   v("initial_topology", p.initial_topology);
@@ -136,6 +137,8 @@ void for_each_field(P& p, V&& v) {
   v("weight_replace_newest_fraction", p.weight_replace_newest_fraction, 0.0, 1.0);
   v("weight_mutation_max_power", p.weight_mutation_max_power, 0.0, kInf);
   v("weight_replacement_max_power", p.weight_replacement_max_power, 0.0, kInf);
+  v("new_link_weight_range", p.new_link_weight_range, 0.0, kInf);
+  v("output_links_recurrent", p.output_links_recurrent);
   v("max_weight", p.max_weight, 0.0, kInf);
   v("init_weight_range", p.init_weight_range, 0.0, kInf);
   v("mutate_neuron_biases_prob", p.mutate_neuron_biases_prob, 0.0, kInf);

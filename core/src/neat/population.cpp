@@ -333,7 +333,8 @@ GenerationStats Population::epoch() {
     const std::size_t size = sp.members.size();
     const std::size_t pool = parent_pool(size);
     const std::size_t elites =
-        size < static_cast<std::size_t>(p.champion_min_species_size)
+        size < static_cast<std::size_t>(p.champion_min_species_size) ||
+                count < static_cast<std::size_t>(p.champion_min_offspring)
             ? 0
             : std::min({count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
     if (from_champion[s]) {

@@ -91,6 +91,8 @@ class DoublePole {
   using State = std::array<double, 6>;
   /// The standard start: long pole at 4.5 degrees (0.07854 rad), everything else 0.
   static State standard_start();
+  /// The long pole at `angle` (rad), everything else 0.
+  static State start_at(double angle);
   /// A cart in `state`.
   explicit DoublePole(const State& state = standard_start());
   /// Applies force (action - 0.5) * 20 N for 0.02 s; action is clamped to [0, 1].
@@ -105,20 +107,35 @@ class DoublePole {
   State state_;
 };
 
+/// The double pole conventions in which published setups differ (the rest is shared).
+struct PoleSetup {
+  /// Value of the bias input.
+  double bias_input = 1.0;
+  /// Start angle of the long pole (rad); the rest of the state starts at 0.
+  double start_angle = 4.5 * 3.14159265358979323846 / 180.0;
+};
+/// Gruau et al. 1996 and Gomez & Miikkulainen: long pole at 4.5 degrees; bias input 1.
+PoleSetup gruau_setup();
+/// Stanley's released NEAT code (experiments.cpp): long pole at 0.07 rad (4.01 degrees), bias
+/// input 0.5.
+PoleSetup neat_code_setup();
+
 /// One double pole run. With velocities: fitness = steps balanced (max 100,000), solved at
 /// 100,000. Without: Gruau's damped fitness over 1,000 steps; each generation one genome
 /// (chosen by `champion`) is tested for 100,000 steps and then for generalisation (balances
 /// 1,000 steps from at least 200 of 625 start states); evaluations count whole generations.
+/// `setup` gives the start angle (also of the 100,000-step test) and the bias input.
 RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max_generations,
-                   bool velocities, ChampionTest champion = ChampionTest::best);
+                   bool velocities, ChampionTest champion = ChampionTest::best,
+                   const PoleSetup& setup = gruau_setup());
 /// The genome (index) that double pole without velocities tests this generation, by `rule`.
 /// `checked` maps species ids to "its champion was tested since its best fitness last rose";
 /// the caller keeps it from one generation to the next.
 std::size_t genome_to_test(const Population& population, ChampionTest rule,
                            std::map<int, bool>& checked);
 /// Starts (of the 625 of the NEAT paper) from which `genome` balances both poles without
-/// velocities for 1,000 steps.
-int generalisation_score(const Genome& genome, bool neuron_bias);
+/// velocities for 1,000 steps, with bias input `bias_input`.
+int generalisation_score(const Genome& genome, bool neuron_bias, double bias_input = 1.0);
 
 /// Time of Population::epoch() alone (selection, reproduction, speciation).
 struct EpochTiming {

@@ -181,6 +181,9 @@ struct NeatParameters {
   /// Species with fewer members copy nobody unchanged (NEAT 2002: champions of species of more
   /// than five).
   int champion_min_species_size = 1;
+  /// Species given fewer offspring copy nobody unchanged (Stanley's NEAT code: the champion is
+  /// copied when its species gets more than five offspring). 0: no such condition.
+  int champion_min_offspring = 0;
   /// Probability that a link gene disabled in either parent is disabled in the child.
   double disabled_gene_inherit_prob = 0.75;
 
@@ -241,6 +244,12 @@ struct NeatParameters {
   double weight_mutation_max_power = 1.0;
   /// A replacement draws uniform(-p, p) with p = this.
   double weight_replacement_max_power = 1.0;
+  /// A link added by mutation draws its weight uniformly in [-r, r] with r = this (Stanley's
+  /// NEAT code: 1); 0: r = weight_replacement_max_power.
+  double new_link_weight_range = 0.0;
+  /// Add-link counts a link into or out of an output as recurrent (Stanley's NEAT code): a
+  /// feed-forward new link never touches an output, the recurrent_prob branch may.
+  bool output_links_recurrent = false;
   /// Weights are clamped to [-max_weight, max_weight].
   double max_weight = 10.0;
   /// Initial genomes draw their weights uniformly in [-init_weight_range, init_weight_range].

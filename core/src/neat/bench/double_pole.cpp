@@ -21,7 +21,22 @@ constexpr double kPoleLimit = 36.0 * 3.14159265358979323846 / 180.0;
 }  // namespace
 
 DoublePole::State DoublePole::standard_start() {
-  return {0.0, 0.0, 4.5 * 3.14159265358979323846 / 180.0, 0.0, 0.0, 0.0};
+  return start_at(gruau_setup().start_angle);
+}
+
+DoublePole::State DoublePole::start_at(double angle) {
+  return {0.0, 0.0, angle, 0.0, 0.0, 0.0};
+}
+
+PoleSetup gruau_setup() {
+  return PoleSetup{};
+}
+
+PoleSetup neat_code_setup() {
+  PoleSetup s;
+  s.bias_input = 0.5;
+  s.start_angle = 0.07;
+  return s;
 }
 
 DoublePole::DoublePole(const State& state) : state_(state) {}

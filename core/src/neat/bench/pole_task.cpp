@@ -16,7 +16,7 @@ constexpr int kBalanceSteps = 100000;
 constexpr int kDampedSteps = 1000;
 
 /// Network inputs for the cart's state (the scaling of the NEAT paper's implementation).
-void inputs_of(const DoublePole::State& s, bool velocities, double* in) {
+void inputs_of(const DoublePole::State& s, bool velocities, double bias, double* in) {
   if (velocities) {
     in[0] = s[0] / 4.8;
     in[1] = s[1] / 2.0;
@@ -24,19 +24,19 @@ void inputs_of(const DoublePole::State& s, bool velocities, double* in) {
     in[3] = s[3] / 2.0;
     in[4] = s[4] / 0.52;
     in[5] = s[5] / 2.0;
-    in[6] = 1.0;
+    in[6] = bias;
   } else {
     in[0] = s[0] / 4.8;
     in[1] = s[2] / 0.52;
     in[2] = s[4] / 0.52;
-    in[3] = 1.0;
+    in[3] = bias;
   }
 }
 
 /// Steps balanced from `start`, at most `limit`. With velocities the network is settled each
 /// step (it is read as a feed-forward controller); without, it is activated once per step so
 /// that recurrent links carry the memory the task needs.
-int balance(Network& net, const DoublePole::State& start, bool velocities, int limit,
+int balance(Network& net, const DoublePole::State& start, bool velocities, double bias, int limit,
             double* damping_sum = nullptr) {
   DoublePole cart(start);
   net.flush();
@@ -45,7 +45,7 @@ int balance(Network& net, const DoublePole::State& start, bool velocities, int l
   double recent_sum = 0.0;
   int t = 0;
   while (t < limit) {
-    inputs_of(cart.state(), velocities, in);
+    inputs_of(cart.state(), velocities, bias, in);
     net.set_inputs(in, velocities ? 7 : 4);
     if (velocities) {
       net.settle(20);
@@ -72,9 +72,10 @@ int balance(Network& net, const DoublePole::State& start, bool velocities, int l
 
 /// Gruau's damped fitness: 0.1 t/1000 + 0.9 * (t < 100 ? 0 : 0.75 / sum of the last 100
 /// steps' |x| + |x'| + |theta1| + |theta1'|).
-double damped_fitness(Network& net) {
+double damped_fitness(Network& net, const PoleSetup& setup) {
   double wiggle = 0.0;
-  const int t = balance(net, DoublePole::standard_start(), false, kDampedSteps, &wiggle);
+  const int t = balance(net, DoublePole::start_at(setup.start_angle), false, setup.bias_input,
+                        kDampedSteps, &wiggle);
   const double f1 = static_cast<double>(t) / kDampedSteps;
   const double f2 = t < 100 || wiggle <= 0.0 ? 0.0 : 0.75 / wiggle;
   return 0.1 * f1 + 0.9 * f2;
@@ -82,7 +83,7 @@ double damped_fitness(Network& net) {
 
 /// Starts (of 625: x, x', theta1, theta1' each at 0.05, 0.25, 0.5, 0.75, 0.95 of its range)
 /// from which the network balances 1,000 steps.
-int generalisation_of(Network& net) {
+int generalisation_of(Network& net, double bias) {
   static constexpr double kLevels[5] = {0.05, 0.25, 0.5, 0.75, 0.95};
   const double deg = 3.14159265358979323846 / 180.0;
   int good = 0;
@@ -96,7 +97,7 @@ int generalisation_of(Network& net) {
                                        (d * 17.2 - 8.6) * deg,
                                        0.0,
                                        0.0};
-          if (balance(net, s, false, kDampedSteps) == kDampedSteps) ++good;
+          if (balance(net, s, false, bias, kDampedSteps) == kDampedSteps) ++good;
         }
       }
     }
@@ -140,13 +141,14 @@ std::size_t genome_to_test(const Population& pop, ChampionTest rule, std::map<in
   return pick->champion;
 }
 
-int generalisation_score(const Genome& genome, bool neuron_bias) {
+int generalisation_score(const Genome& genome, bool neuron_bias, double bias_input) {
   Network net(genome, neuron_bias);
-  return generalisation_of(net);
+  return generalisation_of(net, bias_input);
 }
 
 RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max_generations,
-                   bool velocities, ChampionTest champion_test) {
+                   bool velocities, ChampionTest champion_test, const PoleSetup& setup) {
+  const DoublePole::State start = DoublePole::start_at(setup.start_angle);
   Population pop(parameters, velocities ? 7 : 4, 1, seed);
   RunResult result;
   result.seed = seed;
@@ -165,23 +167,23 @@ RunResult run_pole(const NeatParameters& parameters, std::uint64_t seed, int max
       Network net(genomes[i], parameters.neuron_bias_in_activation);
       double fitness = 0.0;
       if (velocities) {
-        const int t = balance(net, DoublePole::standard_start(), true, kBalanceSteps);
+        const int t = balance(net, start, true, setup.bias_input, kBalanceSteps);
         fitness = t;
         if (t == kBalanceSteps) {
           finish(genomes[i], pop.evaluations() + static_cast<long long>(i) + 1, gen + 1);
           return result;
         }
       } else {
-        fitness = damped_fitness(net);
+        fitness = damped_fitness(net, setup);
       }
       pop.set_fitness(i, fitness);
     }
     if (!velocities) {
       const std::size_t champion = genome_to_test(pop, champion_test, checked);
       Network net(genomes[champion], parameters.neuron_bias_in_activation);
-      if (balance(net, DoublePole::standard_start(), false, kBalanceSteps) == kBalanceSteps) {
+      if (balance(net, start, false, setup.bias_input, kBalanceSteps) == kBalanceSteps) {
         ++result.long_runs_passed;
-        const int score = generalisation_of(net);
+        const int score = generalisation_of(net, setup.bias_input);
         result.generalisation = std::max(result.generalisation, score);
         if (score >= 200) {
           result.generalisation = score;
