@@ -136,8 +136,7 @@ int run_task(const BenchNeatOptions& o) {
       champion_test == "best" ? nb::ChampionTest::best : nb::ChampionTest::species;
   const std::string pole_setup =
       !o.pole_setup.empty() ? o.pole_setup : (o.profile == "tuned" ? "gruau" : "neat-code");
-  const nb::PoleSetup setup =
-      pole_setup == "gruau" ? nb::gruau_setup() : nb::neat_code_setup();
+  const nb::PoleSetup setup = pole_setup == "gruau" ? nb::gruau_setup() : nb::neat_code_setup();
   std::vector<nb::RunResult> results(static_cast<std::size_t>(runs));
   tbb::parallel_for(0, runs, [&](int r) {
     const std::uint64_t seed = nb::run_seed(o.seed, r);
@@ -189,8 +188,8 @@ int run_task(const BenchNeatOptions& o) {
       "NEAT benchmark %s: %d runs, seed %llu, profile %s%s%s, population %d, at most %d "
       "generations%s%s%s%s\n",
       o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), o.profile.c_str(),
-      o.ablate.empty() ? "" : ", without ", o.ablate.c_str(), p.population_size,
-      max_generations, o.task == "pole-nv" ? ", champion test " : "",
+      o.ablate.empty() ? "" : ", without ", o.ablate.c_str(), p.population_size, max_generations,
+      o.task == "pole-nv" ? ", champion test " : "",
       o.task == "pole-nv" ? champion_test.c_str() : "", is_xor ? "" : ", pole setup ",
       is_xor ? "" : pole_setup.c_str());
   row("", "morphodev", "Stanley 2002");

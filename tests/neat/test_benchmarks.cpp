@@ -29,7 +29,7 @@ TEST_CASE("double pole: a tilted pole falls further without control and the cart
   REQUIRE(std::fabs(cart.state()[2]) > std::fabs(start));
 }
 
-TEST_CASE("double pole: the NEAT code's setup starts nearer upright, so an uncontrolled cart lasts longer") {
+TEST_CASE("double pole: from the NEAT code's start an uncontrolled cart lasts longer") {
   const bench::PoleSetup code = bench::neat_code_setup();
   const bench::PoleSetup gruau = bench::gruau_setup();
   REQUIRE(code.bias_input == 0.5);

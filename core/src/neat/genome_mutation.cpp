@@ -49,8 +49,9 @@ bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innova
     }
     if (has_link(from, to)) continue;
     const bool cycle = loop || reaches(to, from);
-    const bool output_link = p.output_links_recurrent && (find_neuron(from)->type == NeuronType::output ||
-                                                          find_neuron(to)->type == NeuronType::output);
+    const bool output_link =
+        p.output_links_recurrent && (find_neuron(from)->type == NeuronType::output ||
+                                     find_neuron(to)->type == NeuronType::output);
     if ((cycle || output_link) != recurrent) continue;
     LinkGene l;
     l.from = from;

@@ -336,7 +336,8 @@ GenerationStats Population::epoch() {
         size < static_cast<std::size_t>(p.champion_min_species_size) ||
                 count < static_cast<std::size_t>(p.champion_min_offspring)
             ? 0
-            : std::min({count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
+            : std::min(
+                  {count, size, std::max<std::size_t>(1, fraction_of(p.elite_fraction, size))});
     if (from_champion[s]) {
       const Genome& champion = genomes_[sp.members.front()];
       next.push_back(champion);
