@@ -26,7 +26,8 @@ namespace {
 
 struct CompareOptions {
   std::string experiment;
-  std::string physics = "physics.ode,physics.simbody";
+  /// Empty: every physics plugin found.
+  std::string physics;
   int genomes = 10;
   std::uint64_t seed = 1;
   std::vector<std::string> champions;
@@ -45,9 +46,11 @@ std::vector<std::string> split_names(const std::string& text) {
 
 int compare(const CompareOptions& options) {
   if (options.genomes < 0) throw InputError("", "--genomes", "0 or more");
-  const std::vector<std::string> names = split_names(options.physics);
-  if (names.empty()) throw InputError("", "--physics", "a comma-separated list of physics plugins");
   const PluginRegistry& plugins = PluginRegistry::instance();
+  const std::vector<std::string> names = options.physics.empty()
+                                             ? plugins.names(PluginKind::kPhysics)
+                                             : split_names(options.physics);
+  if (names.empty()) throw InputError("", "--physics", "a comma-separated list of physics plugins");
   const bool from_results = is_experiment_results(options.experiment);
   const ExperimentConfig config = from_results
                                       ? load_results_experiment(options.experiment, plugins)
@@ -117,8 +120,8 @@ void add_compare_command(CLI::App& app, Action& action) {
           "experiment", options->experiment,
           "Experiment file, or an experiment's results folder (its recorded robot is used)")
       ->required();
-  command->add_option("--physics", options->physics, "Comma-separated physics plugins")
-      ->capture_default_str();
+  command->add_option("--physics", options->physics,
+                      "Comma-separated physics plugins (default: every physics plugin found)");
   command->add_option("--genomes", options->genomes, "Random minimal genomes to compare")
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the random genomes")->capture_default_str();

@@ -5,7 +5,8 @@ Usage: robot_change_test.py MORPHODEV EXPERIMENT ROBOT WORKDIR
 Runs a tiny experiment on a copy of ROBOT, then makes the torso heavier in that copy:
 `evaluate` still reproduces every champion's recorded fitness exactly and says the file
 differs, `robustness` and `compare RESULTS` give what they gave before the change, and the
-changed body really does change the fitness. Results without the recorded robot (as written
+changed body really does change the fitness; `compare` without `--physics` takes every physics
+plugin found. Results without the recorded robot (as written
 before morphodev recorded it) fall back to the file, with a note.
 """
 import json
@@ -57,6 +58,11 @@ def main():
     assert "note:" not in before.stderr
     morphodev("robustness", out, "--out", os.path.join(work, "before.csv"), expect=0)
     compare_before = without_timing(morphodev(*compare_args, expect=0).stdout)
+    # Without --physics, compare takes every physics plugin found.
+    listing = json.loads(morphodev("plugins", "--json", expect=0).stdout)
+    physics = sorted(p["name"] for p in listing["plugins"] if p["kind"] == "physics")
+    every = json.loads(morphodev("compare", out, "--genomes", "1", "--json", expect=0).stdout)
+    assert every["backends"] == physics and len(physics) >= 2, every["backends"]
 
     body = json.load(open(robot_copy))
     body["bodies"][0]["mass"] *= 1.5
