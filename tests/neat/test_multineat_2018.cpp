@@ -254,6 +254,125 @@ TEST_CASE("multineat 2018: stagnant species penalized by 1e-7 or dropped") {
   REQUIRE(run(StagnantSpecies::penalize, 0.0) > run(StagnantSpecies::drop, 0.0));
 }
 
+TEST_CASE("neat code: stagnation_penalty and stagnation_spares_best") {
+  // Parent genomes of the second epoch, when every species but the best is stagnant (and the
+  // best too, since nothing improved, unless it is spared).
+  auto run = [](double penalty, bool spares_best) {
+    NeatParameters p = cloning(40);
+    p.dynamic_compatibility = false;
+    p.compat_threshold = 0.3;
+    p.species_dropoff_age = 0;
+    p.stagnation_penalty = penalty;
+    p.stagnation_spares_best = spares_best;
+    Population pop(p, 3, 1, 5);
+    for (std::size_t i = 0; i < 40; ++i) pop.set_fitness(i, 1.0);
+    pop.epoch();
+    for (std::size_t i = 0; i < 40; ++i) pop.set_fitness(i, 1.0);
+    const std::vector<Genome> before = pop.genomes();
+    REQUIRE(pop.species_count() >= 3);
+    pop.epoch();
+    return parents(before, pop).size();
+  };
+  const std::size_t spared = run(1e-7, true);
+  // Penalizing the best species too leaves every share in proportion: all species reproduce.
+  REQUIRE(run(1e-7, false) > spared);
+  REQUIRE(run(0.01, false) == run(1e-7, false));
+  // A milder penalty gives the stagnant species some offspring beside the spared best.
+  REQUIRE(run(0.5, true) > spared);
+}
+
+TEST_CASE("neat code: mate_draws 1 lets a genome mate with itself (a mutated copy)") {
+  // One species of 40 with a small parent pool; every offspring by crossover, crossover children
+  // unmutated, mutation a clone: a child equal to a previous genome was a self-mating.
+  auto copies = [](int draws) {
+    NeatParameters p = cloning(40);
+    p.dynamic_compatibility = false;
+    p.compat_threshold = 1e9;
+    p.crossover_rate = 1.0;
+    p.overall_mutation_rate = 0.0;
+    p.survival_rate = 0.05;
+    p.mate_draws = draws;
+    Population pop(p, 6, 2, 5);
+    for (std::size_t i = 0; i < 40; ++i) pop.set_fitness(i, 1.0 + static_cast<double>(i));
+    const std::vector<Genome> before = pop.genomes();
+    pop.epoch();
+    int n = 0;
+    for (const Genome& g : pop.genomes()) {
+      n += std::find(before.begin(), before.end(), g) != before.end();
+    }
+    return n;
+  };
+  REQUIRE(copies(1) > copies(8) + 5);
+}
+
+TEST_CASE("neat code: toggle-enable keeps every neuron's last link, re-enable undoes it") {
+  NeatParameters p;
+  InnovationDatabase db(5);
+  Rng rng(11);
+  auto enabled = [](const Genome& g) {
+    return std::count_if(g.links().begin(), g.links().end(),
+                         [](const LinkGene& l) { return l.enabled; });
+  };
+  Genome single = Genome::minimal(3, 1, p, db, rng);  // one link out of each input
+  for (int k = 0; k < 50; ++k) single.mutate_toggle_enable(rng);
+  REQUIRE(enabled(single) == 3);
+  Genome pair = Genome::minimal(3, 2, p, db, rng);  // two links out of each input
+  pair.mutate_toggle_enable(rng);
+  REQUIRE(enabled(pair) == 5);
+  pair.mutate_reenable();
+  REQUIRE(enabled(pair) == 6);
+  for (int k = 0; k < 50; ++k) pair.mutate_toggle_enable(rng);
+  REQUIRE(enabled(pair) >= 3);  // each input keeps one
+  for (const int input : {0, 1, 2}) {
+    REQUIRE(std::any_of(pair.links().begin(), pair.links().end(),
+                        [&](const LinkGene& l) { return l.enabled && l.from == input; }));
+  }
+}
+
+TEST_CASE("neat code: weight_mutation_neat_code perturbs, replaces or keeps each link") {
+  NeatParameters p;
+  p.weight_mutation_neat_code = true;
+  p.weight_mutation_max_power = 1.0;
+  p.max_weight = 1e9;
+  // Fraction of mutations that leave a link unchanged, for the head and the tail (last 20 %) of
+  // a 12-link genome; weights start at 100 so that a replacement (|w| <= 1) is recognisable.
+  auto fractions = [&](double severe_prob) {
+    p.mutate_weights_severe_prob = severe_prob;
+    InnovationDatabase db(7);
+    Rng rng(3);
+    nlohmann::json j = Genome::minimal(6, 2, p, db, rng).to_json();
+    REQUIRE(j["links"].size() == 12);
+    for (auto& link : j["links"]) link["weight"] = 100.0;
+    const Genome start = Genome::from_json(j);
+    std::vector<int> kept(12, 0), replaced(12, 0);
+    const int n = 4000;
+    for (int k = 0; k < n; ++k) {
+      Genome g = start;
+      REQUIRE(g.mutate_weights(p, rng));
+      for (std::size_t i = 0; i < 12; ++i) {
+        kept[i] += g.links()[i].weight == 100.0;
+        replaced[i] += std::fabs(g.links()[i].weight) <= 1.0;
+      }
+    }
+    std::vector<double> out;  // head kept, head replaced, tail kept, tail replaced
+    out.push_back((kept[0] + kept[9]) / (2.0 * n));
+    out.push_back((replaced[0] + replaced[9]) / (2.0 * n));
+    out.push_back((kept[10] + kept[11]) / (2.0 * n));
+    out.push_back((replaced[10] + replaced[11]) / (2.0 * n));
+    return out;
+  };
+  const std::vector<double> mild = fractions(0.0);
+  REQUIRE(mild[0] == 0.0);
+  REQUIRE(mild[1] == 0.0);
+  REQUIRE(mild[2] == Approx(0.3).margin(0.03));
+  REQUIRE(mild[3] == Approx(0.2).margin(0.03));
+  const std::vector<double> severe = fractions(1.0);
+  for (int tail : {0, 2}) {
+    REQUIRE(severe[tail] == Approx(0.1).margin(0.02));
+    REQUIRE(severe[tail + 1] == Approx(0.2).margin(0.03));
+  }
+}
+
 TEST_CASE("multineat 2018: add-neuron never splits a bias link and erases the split link") {
   NeatParameters p;
   InnovationDatabase db(5);

@@ -199,6 +199,10 @@ void Genome::add_hidden_layer(int count, const NeatParameters& p, InnovationData
 bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
   if (links_.empty()) return false;
   const bool severe = rng.chance(p.mutate_weights_severe_prob);
+  if (p.weight_mutation_neat_code) {
+    mutate_weights_neat_code(p, severe, rng);
+    return true;
+  }
   // MultiNEAT 2018's severe branch computes new weights but stores none.
   if (severe && p.severe_weight_mutation == SevereWeightMutation::noop) return true;
   // Links from index `newest` on (by innovation) are the newest fraction, initial links excluded.
@@ -230,6 +234,58 @@ bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
   }
   if (!any) change(rng.below(links_.size()));
   return true;
+}
+
+void Genome::mutate_toggle_enable(Rng& rng) {
+  // Stanley's NEAT code: disabling needs another enabled link out of the same neuron.
+  if (links_.empty()) return;
+  LinkGene& l = links_[rng.below(links_.size())];
+  if (!l.enabled) {
+    l.enabled = true;
+    return;
+  }
+  for (const LinkGene& o : links_) {
+    if (o.enabled && o.from == l.from && o.innovation != l.innovation) {
+      l.enabled = false;
+      return;
+    }
+  }
+}
+
+void Genome::mutate_reenable() {
+  for (LinkGene& l : links_) {
+    if (!l.enabled) {
+      l.enabled = true;
+      return;
+    }
+  }
+}
+
+void Genome::mutate_weights_neat_code(const NeatParameters& p, bool severe, Rng& rng) {
+  // Stanley's NEAT 1.2.1 Genome::mutate_link_weights(power, rate 1, GAUSSIAN).
+  const double power = p.weight_mutation_max_power;
+  const bool has_tail = links_.size() >= 10;
+  const double tail_from = 0.8 * static_cast<double>(links_.size());
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    double perturb = 0.0;  // a draw above `perturb` perturbs, above `replace` replaces
+    double replace = 0.0;
+    if (severe) {
+      perturb = 0.3;
+      replace = 0.1;
+    } else if (has_tail && static_cast<double>(i) > tail_from) {
+      perturb = 0.5;
+      replace = 0.3;
+    }
+    const double choice = rng.uniform(0.0, 1.0);
+    const double step = rng.uniform(-power, power);
+    LinkGene& l = links_[i];
+    if (choice > perturb) {
+      l.weight += step;
+    } else if (choice > replace) {
+      l.weight = step;
+    }
+    l.weight = clamp(l.weight, -p.max_weight, p.max_weight);
+  }
 }
 
 bool Genome::mutate_biases(const NeatParameters& p, Rng& rng) {
@@ -272,6 +328,14 @@ void Genome::mutate(const NeatParameters& p, InnovationDatabase& innovations, Rn
     if (rng.chance(p.mutate_rem_link_prob)) mutate_remove_link(rng);
     if (rng.chance(p.mutate_rem_simple_neuron_prob)) mutate_remove_simple_neuron(innovations, rng);
     if (rng.chance(p.mutate_weights_prob)) mutate_weights(p, rng);
+    if (p.mutation_scheme == MutationScheme::neat) {
+      if (p.mutate_toggle_enable_prob > 0.0 && rng.chance(p.mutate_toggle_enable_prob)) {
+        mutate_toggle_enable(rng);
+      }
+      if (p.mutate_gene_reenable_prob > 0.0 && rng.chance(p.mutate_gene_reenable_prob)) {
+        mutate_reenable();
+      }
+    }
     if (rng.chance(p.mutate_neuron_biases_prob)) mutate_biases(p, rng);
     return;
   }

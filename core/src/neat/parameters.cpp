@@ -94,6 +94,8 @@ void for_each_field(P& p, V&& v) {
   v("species_dropoff_age", p.species_dropoff_age, 0, 1000000);
   v("stagnant_species", p.stagnant_species);
   v("stagnation_delta", p.stagnation_delta, 0.0, kInf);
+  v("stagnation_penalty", p.stagnation_penalty, 0.0, 1.0);
+  v("stagnation_spares_best", p.stagnation_spares_best);
   v("old_age_threshold", p.old_age_threshold, 0, 1000000);
   v("old_age_penalty", p.old_age_penalty, 0.0, kInf);
   v("kill_worst_species", p.kill_worst_species);
@@ -104,6 +106,7 @@ void for_each_field(P& p, V&& v) {
   v("crossover_rate", p.crossover_rate, 0.0, 1.0);
   v("multipoint_crossover_rate", p.multipoint_crossover_rate, 0.0, 1.0);
   v("interspecies_crossover_rate", p.interspecies_crossover_rate, 0.0, 1.0);
+  v("mate_draws", p.mate_draws, 0, 1000000);
   v("overall_mutation_rate", p.overall_mutation_rate, 0.0, 1.0);
   v("parent_selection", p.parent_selection);
   v("nonpositive_fitness", p.nonpositive_fitness);
@@ -132,6 +135,9 @@ void for_each_field(P& p, V&& v) {
   v("mutate_weights_prob", p.mutate_weights_prob, 0.0, kInf);
   v("mutate_weights_severe_prob", p.mutate_weights_severe_prob, 0.0, 1.0);
   v("severe_weight_mutation", p.severe_weight_mutation);
+  v("weight_mutation_neat_code", p.weight_mutation_neat_code);
+  v("mutate_toggle_enable_prob", p.mutate_toggle_enable_prob, 0.0, 1.0);
+  v("mutate_gene_reenable_prob", p.mutate_gene_reenable_prob, 0.0, 1.0);
   v("weight_mutation_rate", p.weight_mutation_rate, 0.0, 1.0);
   v("weight_replacement_rate", p.weight_replacement_rate, 0.0, 1.0);
   v("weight_replace_newest_fraction", p.weight_replace_newest_fraction, 0.0, 1.0);

@@ -110,7 +110,7 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
     double modifier = 1.0;
     if (sp.age < parameters_.young_age_threshold) modifier *= parameters_.young_age_fitness_boost;
     if (sp.age > parameters_.old_age_threshold) modifier *= parameters_.old_age_penalty;
-    if (stagnant[s]) modifier *= 1e-7;  // MultiNEAT's penalty for a stagnant species
+    if (stagnant[s]) modifier *= parameters_.stagnation_penalty;
     double sum = 0.0;
     for (std::size_t m : sp.members) sum += value(fitness_[m]) * modifier;
     share[s] = sum / static_cast<double>(sp.members.size());
@@ -201,7 +201,7 @@ Genome Population::reproduce_one(std::size_t species_index, std::size_t pool) {
       const Species& o = species_[other];
       dad = select(o, parent_pool(o.members.size()));
     } else if (pool >= 2) {
-      for (int attempt = 0; attempt < 8 && dad == mom; ++attempt) dad = select(s, pool);
+      for (int k = 0; k < p.mate_draws && dad == mom; ++k) dad = select(s, pool);
     }
     if (dad != mom) {
       const bool multipoint = rng_.chance(p.multipoint_crossover_rate);
@@ -280,7 +280,9 @@ GenerationStats Population::epoch() {
   std::vector<bool> eligible(species_.size(), true);
   std::vector<bool> stagnant(species_.size(), false);
   for (std::size_t s = 0; s < species_.size(); ++s) {
-    if (s != best_species && species_[s].gens_no_improvement > p.species_dropoff_age) {
+    const bool spared = s == best_species && (p.stagnation_spares_best ||
+                                              p.stagnant_species == StagnantSpecies::drop);
+    if (!spared && species_[s].gens_no_improvement > p.species_dropoff_age) {
       if (p.stagnant_species == StagnantSpecies::drop) {
         eligible[s] = false;
       } else {

@@ -117,7 +117,12 @@ class Genome {
   /// among the newest weight_replace_newest_fraction or with weight_replacement_rate, else
   /// perturbs it. With mutate_weights_severe_prob the mutation is severe: every touched link is
   /// replaced, or nothing changes (severe_weight_mutation). Clamps to +-max_weight.
+  /// weight_mutation_neat_code: Stanley's NEAT code's rule instead (see NeatParameters).
   bool mutate_weights(const NeatParameters& p, Rng& rng);
+  /// Toggles one random link; an enabled one only if its source has another enabled link out.
+  void mutate_toggle_enable(Rng& rng);
+  /// Enables the first disabled link, if any.
+  void mutate_reenable();
   /// Perturbs each hidden/output bias with bias_mutation_rate, at least one; clamps to the range.
   bool mutate_biases(const NeatParameters& p, Rng& rng);
   /// Adds `count` hidden neurons, each linked from every input and to every output (weights
@@ -161,6 +166,8 @@ class Genome {
  private:
   bool reaches(int start, int goal) const;
   void remove_orphan_hidden();
+  /// mutate_weights with weight_mutation_neat_code (see NeatParameters).
+  void mutate_weights_neat_code(const NeatParameters& p, bool severe, Rng& rng);
   std::vector<NeuronGene> neurons_;
   std::vector<LinkGene> links_;
 };

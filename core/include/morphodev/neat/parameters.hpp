@@ -140,6 +140,12 @@ struct NeatParameters {
   StagnantSpecies stagnant_species = StagnantSpecies::penalize;
   /// A species' best must exceed its previous best by more than this to count as improvement.
   double stagnation_delta = 0.0;
+  /// Shared-fitness multiplier of a stagnant species (stagnant_species "penalize"; MultiNEAT:
+  /// 1e-7; Stanley's NEAT code: 0.01).
+  double stagnation_penalty = 1e-7;
+  /// The species holding the generation's best individual is never stagnant (MultiNEAT). false:
+  /// it is penalized like any other (Stanley's NEAT code; only with stagnant_species "penalize").
+  bool stagnation_spares_best = true;
   /// Species older than this get old_age_penalty.
   int old_age_threshold = 30;
   /// Fitness multiplier of old species (1 = none).
@@ -168,6 +174,9 @@ struct NeatParameters {
   double multipoint_crossover_rate = 0.5;
   /// Probability that the second parent comes from another species.
   double interspecies_crossover_rate = 0.001;
+  /// Draws of the second parent within the species, stopping at one that differs from the first
+  /// (8); if all draws hit the first parent the child is its mutated copy. Stanley's NEAT code: 1.
+  int mate_draws = 8;
   /// Probability that an offspring of crossover is also mutated.
   double overall_mutation_rate = 0.1;
   /// How parents are chosen within a species.
@@ -240,6 +249,20 @@ struct NeatParameters {
   /// Touched links among this newest fraction of a genome's links (by innovation, never the
   /// initial ones) are always replaced (MultiNEAT: 0.2; 0 = off).
   double weight_replace_newest_fraction = 0.2;
+  /// mutation_scheme "neat", after the weight mutation: probability of toggling one random
+  /// link (an enabled one is disabled only if its source has another enabled outgoing link;
+  /// Stanley's NEAT code, p2nv.ne: 0.1).
+  double mutate_toggle_enable_prob = 0.0;
+  /// mutation_scheme "neat", after the toggle: probability of enabling the first disabled link
+  /// (Stanley's NEAT code, p2nv.ne: 0.05).
+  double mutate_gene_reenable_prob = 0.0;
+  /// Stanley's NEAT code's weight mutation instead of the rules above (weight_mutation_rate,
+  /// weight_replacement_rate, weight_replace_newest_fraction, severe_weight_mutation unused):
+  /// with probability mutate_weights_severe_prob (the code: 0.5) it is severe and each link is
+  /// perturbed with 70 %, replaced with 20 %; otherwise, in a genome of 10 links or more, each of
+  /// the last 20 % of links (in gene order) is perturbed with 50 %, replaced with 20 %, and every
+  /// other link is perturbed. Replacements draw uniform(-p, p) with p = weight_mutation_max_power.
+  bool weight_mutation_neat_code = false;
   /// A perturbation adds uniform(-p, p) with p = this.
   double weight_mutation_max_power = 1.0;
   /// A replacement draws uniform(-p, p) with p = this.
