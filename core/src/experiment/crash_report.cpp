@@ -21,7 +21,7 @@ namespace {
 
 char g_message[2048];
 std::size_t g_length = 0;
-char g_alternate_stack[64 * 1024];  // the handler also runs after a stack overflow
+[[maybe_unused]] char g_alternate_stack[64 * 1024];  // the handler also runs after a stack overflow
 
 extern "C" void on_crash(int signal) {
   [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, g_message, g_length);
