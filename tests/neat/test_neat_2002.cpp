@@ -85,48 +85,38 @@ TEST_CASE("neat 2002: probabilities above 1 are refused outside the roulette sch
   REQUIRE_NOTHROW(NeatParameters::from_json(j, "f", "/neat"));
 }
 
+namespace {
+
+/// Whether the best of one species of 5 (which gets all 5 offspring) survives one epoch
+/// unchanged, with every mutated child differing from its parent.
+bool champion_survives_epoch(int min_species_size, int min_offspring) {
+  NeatParameters p;
+  p.population_size = 5;
+  p.dynamic_compatibility = false;
+  p.compat_threshold = 1e9;  // one species of 5
+  p.crossover_rate = 0.0;
+  p.mutate_add_link_prob = p.mutate_add_neuron_prob = p.mutate_rem_link_prob = 0.0;
+  p.mutate_neuron_biases_prob = 0.0;
+  p.mutate_weights_severe_prob = 0.0;
+  p.weight_mutation_rate = 1.0;  // every mutated child differs from its parent
+  p.champion_min_species_size = min_species_size;
+  p.champion_min_offspring = min_offspring;
+  Population pop(p, 3, 1, 3);
+  for (std::size_t i = 0; i < 5; ++i) pop.set_fitness(i, 1.0 + static_cast<double>(i));
+  const Genome champion = pop.genomes()[4];
+  pop.epoch();
+  return std::find(pop.genomes().begin(), pop.genomes().end(), champion) != pop.genomes().end();
+}
+
+}  // namespace
+
 TEST_CASE("neat 2002: only species of champion_min_species_size keep their champion") {
-  for (int min_size : {1, 6}) {
-    NeatParameters p;
-    p.population_size = 5;
-    p.dynamic_compatibility = false;
-    p.compat_threshold = 1e9;  // one species of 5
-    p.crossover_rate = 0.0;
-    p.mutate_add_link_prob = p.mutate_add_neuron_prob = p.mutate_rem_link_prob = 0.0;
-    p.mutate_neuron_biases_prob = 0.0;
-    p.mutate_weights_severe_prob = 0.0;
-    p.weight_mutation_rate = 1.0;  // every mutated child differs from its parent
-    p.champion_min_species_size = min_size;
-    Population pop(p, 3, 1, 3);
-    for (std::size_t i = 0; i < 5; ++i) pop.set_fitness(i, 1.0 + static_cast<double>(i));
-    const Genome champion = pop.genomes()[4];
-    pop.epoch();
-    const bool kept =
-        std::find(pop.genomes().begin(), pop.genomes().end(), champion) != pop.genomes().end();
-    REQUIRE(kept == (min_size == 1));
-  }
+  for (int min_size : {1, 6}) REQUIRE(champion_survives_epoch(min_size, 0) == (min_size == 1));
 }
 
 TEST_CASE("neat 2002: only species given champion_min_offspring offspring keep their champion") {
   for (int min_offspring : {0, 5, 6}) {
-    NeatParameters p;
-    p.population_size = 5;
-    p.dynamic_compatibility = false;
-    p.compat_threshold = 1e9;  // one species of 5, which gets all 5 offspring
-    p.crossover_rate = 0.0;
-    p.mutate_add_link_prob = p.mutate_add_neuron_prob = p.mutate_rem_link_prob = 0.0;
-    p.mutate_neuron_biases_prob = 0.0;
-    p.mutate_weights_severe_prob = 0.0;
-    p.weight_mutation_rate = 1.0;  // every mutated child differs from its parent
-    p.champion_min_species_size = 0;
-    p.champion_min_offspring = min_offspring;
-    Population pop(p, 3, 1, 3);
-    for (std::size_t i = 0; i < 5; ++i) pop.set_fitness(i, 1.0 + static_cast<double>(i));
-    const Genome champion = pop.genomes()[4];
-    pop.epoch();
-    const bool kept =
-        std::find(pop.genomes().begin(), pop.genomes().end(), champion) != pop.genomes().end();
-    REQUIRE(kept == (min_offspring <= 5));
+    REQUIRE(champion_survives_epoch(0, min_offspring) == (min_offspring <= 5));
   }
 }
 
