@@ -1,4 +1,4 @@
-# tools/reproduce (Python, Debian's /usr/bin/python3): published runs re-made bit for bit.
+# tools/reproduce and tools/study (Python, Debian's /usr/bin/python3).
 if(TARGET morphodev)
   set(study_env "MORPHODEV_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MORPHODEV_EXE=$<TARGET_FILE:morphodev>"
                 "PYTHONDONTWRITEBYTECODE=1")
@@ -6,6 +6,11 @@ if(TARGET morphodev)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(study:reproduce_tool PROPERTIES ENVIRONMENT "${study_env}" LABELS study
                                                        TIMEOUT 600)
+  # tools/study: a suite run run by run, resumably, published as it goes.
+  add_test(NAME study:study_tool COMMAND /usr/bin/python3 -m unittest -v test_study_tool
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(study:study_tool PROPERTIES ENVIRONMENT "${study_env}" LABELS study
+                                                   TIMEOUT 600)
   # The study's published results: the first generations of one run per development kind.
   if(EXISTS ${PROJECT_SOURCE_DIR}/results/paper_2020)
     add_test(NAME study:reproduce_published
