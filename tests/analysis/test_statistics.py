@@ -10,7 +10,7 @@ from scipy import stats as scipy_stats
 
 import synthetic
 from helpers import TempDirCase, run_tool
-from morphodev_analysis import stats
+from morphodev_analysis import paper_2020, stats, tables
 
 
 def exact_two_sided_p(a, b):
@@ -147,12 +147,10 @@ class PaperTest(unittest.TestCase):
     """The paper's seven p-values are the normal approximation with continuity correction."""
 
     #: condition, U (n = 20 + 20) and the p-value the paper printed.
-    PUBLISHED = [("growth_20", 135, 0.08103), ("growth_40", 133, 0.07205),
-                 ("growth_60", 85, 0.00195), ("growth_80", 115, 0.02227),
-                 ("growth_100", 105, 0.01058), ("growth_120", 132, 0.06787),
-                 ("mr_60", 170, 0.42488)]
+    PUBLISHED = [(name, u, p) for name, (u, p, _) in paper_2020.PUBLISHED.items() if u is not None]
 
     def test_seven_published_pairs(self):
+        self.assertEqual(len(self.PUBLISHED), 7)
         for name, u, p in self.PUBLISHED:
             self.assertAlmostEqual(stats.normal_cc_p(u, 20, 20), p, places=5, msg=name)
             # Symmetric in U: the other sample's U gives the same p.
@@ -177,6 +175,49 @@ class PaperTest(unittest.TestCase):
         self.assertEqual(row["test"], "exact")
         self.assertAlmostEqual(row["p_value"], 0.00143, places=5)
         self.assertAlmostEqual(row["p_normal_cc"], 0.00195, places=5)
+
+
+class PaperComparisonTest(TempDirCase):
+    """The paper's table beside morphodev's: U as the paper prints it, verdicts compared only
+    on complete conditions."""
+
+    def compare(self, growth, nodev):
+        table = stats.comparison_table([FakeExperiment("nodev", nodev),
+                                        FakeExperiment("growth_60", growth)], "nodev")
+        return tables.write_paper_comparison(table, self.tmp)
+
+    def test_a_reproduced_verdict_is_the_same(self):
+        worse, better = samples_with_u(85)
+        md, paths = self.compare(better, worse)
+        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 20 |", md)
+        self.assertIn("| 85 | 0.00195 | 0.00143 | better than NoDev | yes |", md)
+        self.assertEqual([p.name for p in paths], ["paper_comparison.md", "paper_comparison.csv"])
+        self.assertTrue(all(p.is_file() for p in paths))
+
+    def test_a_different_verdict_is_marked(self):
+        worse, better = samples_with_u(85)
+        md, _ = self.compare(worse, better)
+        self.assertIn("| 85 | 0.00195 | 0.00143 | worse than NoDev | **no** |", md)
+
+    def test_an_incomplete_condition_is_not_judged(self):
+        worse, better = samples_with_u(85)
+        md, _ = self.compare(better[:10], worse)
+        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 10 |", md)
+        row = next(line for line in md.splitlines() if line.startswith("| Growth-60 |"))
+        self.assertTrue(row.endswith("| not significant | — |"), row)
+
+    def test_every_condition_the_paper_reports_has_a_row(self):
+        worse, better = samples_with_u(85)
+        md, _ = self.compare(better, worse)
+        self.assertIn("| MR-60 | 170 | 0.42488 | not significant | 0 | no results here |", md)
+        self.assertIn("| MR-20 | — | — | not significant | 0 | no results here |", md)
+        self.assertEqual(md.count("| no results here |"), len(paper_2020.PUBLISHED) - 1)
+
+    def test_without_a_nodev_baseline_there_is_no_paper_table(self):
+        worse, better = samples_with_u(85)
+        table = stats.comparison_table([FakeExperiment("growth_20", worse),
+                                        FakeExperiment("growth_60", better)], "growth_20")
+        self.assertEqual(tables.write_paper_comparison(table, self.tmp), (None, []))
 
 
 class FakeExperiment:

@@ -146,6 +146,10 @@ def main(argv=None):
     base_label = style.label(baseline) if baseline else ""
     md, written = tables.write_comparison(table, out_dir, base_label, args.alpha)
     print(md)
+    paper_md, paths = tables.write_paper_comparison(table, out_dir)
+    if paper_md:
+        written += paths
+        print(paper_md)
 
     if args.curves:
         curve_names, missing = _resolve(_split(args.curves), names)

@@ -1,6 +1,9 @@
 """The results tables as Markdown and CSV."""
 
 import numpy as np
+import pandas as pd
+
+from . import paper_2020, style
 
 
 def format_p(p):
@@ -74,4 +77,68 @@ def write_robustness(table, out_dir):
     md_path.write_text(md, encoding="utf-8")
     csv_path = out_dir / "robustness_table.csv"
     table.to_csv(csv_path, index=False, float_format="%.6g")
+    return md, [md_path, csv_path]
+
+
+def paper_comparison(table):
+    """The paper's test results beside morphodev's, one row per condition the paper reports
+    (table: comparison_table against NoDev; a condition without results here has n 0). U is
+    the smaller of the two U statistics, as the paper prints it; same_verdict is None while
+    morphodev's n differs from the paper's."""
+    n_base = int(table.loc[table["verdict"] == "baseline", "n"].iloc[0])
+    ours = table.set_index("condition")
+    rows = []
+    for condition, (paper_u, paper_p, paper_verdict) in paper_2020.PUBLISHED.items():
+        row = {"condition": condition, "label": style.label(condition), "paper_U": paper_u,
+               "paper_p": paper_p, "paper_verdict": paper_verdict, "n": 0, "median": np.nan,
+               "q25": np.nan, "q75": np.nan, "U": np.nan, "p_normal_cc": np.nan,
+               "p_value": np.nan, "verdict": "", "same_verdict": None}
+        if condition in ours.index:
+            r = ours.loc[condition]
+            u = r["U"]
+            complete = int(r["n"]) == paper_2020.RUNS and n_base == paper_2020.RUNS
+            row.update(n=int(r["n"]), median=r["median"], q25=r["q25"], q75=r["q75"],
+                       U=min(u, r["n"] * n_base - u) if np.isfinite(u) else np.nan,
+                       p_normal_cc=r["p_normal_cc"], p_value=r["p_value"], verdict=r["verdict"],
+                       same_verdict=(r["verdict"] == paper_verdict) if complete else None)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def paper_comparison_markdown(rows):
+    """The paper's table and morphodev's side by side, with a caption line."""
+    lines = ["The paper's Mann-Whitney tests against NoDev (n = 20 + 20; U the smaller of the two "
+             "U statistics, p the normal approximation with continuity correction) beside "
+             "morphodev's final-generation best fitness (m) and the same tests; p (exact): the "
+             "exact test, which morphodev's verdict uses. \"same\" is left open while a "
+             "condition has fewer than 20 runs.", "",
+             "| condition | paper U | paper p | paper verdict | n | median [q25, q75] (m) | U | "
+             "p (paper's test) | p (exact) | verdict | same |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for _, r in rows.iterrows():
+        paper_u = "—" if r["paper_U"] is None or not np.isfinite(r["paper_U"]) else f"{r['paper_U']:g}"
+        u = "—" if not np.isfinite(r["U"]) else f"{r['U']:g}"
+        same = {True: "yes", False: "**no**"}.get(r["same_verdict"], "—")
+        if not r["n"]:
+            lines.append(f"| {r['label']} | {paper_u} | {format_p(r['paper_p'])} | "
+                         f"{r['paper_verdict']} | 0 | no results here | | | | | |")
+            continue
+        lines.append(f"| {r['label']} | {paper_u} | {format_p(r['paper_p'])} | {r['paper_verdict']} | "
+                     f"{r['n']} | {_num(r['median'])} [{_num(r['q25'])}, {_num(r['q75'])}] | {u} | "
+                     f"{format_p(r['p_normal_cc'])} | {format_p(r['p_value'])} | "
+                     f"{r['verdict'] or '—'} | {same} |")
+    return "\n".join(lines) + "\n"
+
+
+def write_paper_comparison(table, out_dir):
+    """Writes paper_comparison.md and .csv when the table has study conditions tested against
+    NoDev; returns (markdown text or None, paths)."""
+    if "nodev" not in set(table.loc[table["verdict"] == "baseline", "condition"]):
+        return None, []
+    rows = paper_comparison(table)
+    md = paper_comparison_markdown(rows)
+    md_path = out_dir / "paper_comparison.md"
+    md_path.write_text(md, encoding="utf-8")
+    csv_path = out_dir / "paper_comparison.csv"
+    rows.to_csv(csv_path, index=False, float_format="%.6g")
     return md, [md_path, csv_path]
