@@ -121,6 +121,24 @@ class Study(unittest.TestCase):
         self.assertIn("nodev/run-01: failed, exit 1: /bin/false run", result.stdout)
         self.assertFalse(os.path.exists(os.path.join(published, "nodev", "run-01")))
 
+    @unittest.skipUnless(os.path.exists("/proc/self/autogroup"), "no scheduler autogroups")
+    def test_nice_reaches_the_runs_and_their_autogroup(self):
+        work, published = self.folders()
+        seen = os.path.join(self.tmp, "seen_nice")
+        fake = os.path.join(self.tmp, "fake_morphodev")
+        with open(fake, "w") as f:
+            f.write("#!/bin/sh\n"
+                    "for i in $(seq 50); do grep -q 'nice 7' /proc/self/autogroup && break; "
+                    "sleep 0.1; done\n"
+                    f"echo $(ps -o ni= -p $$) $(cat /proc/self/autogroup) > {seen}\nexit 1\n")
+        os.chmod(fake, 0o755)
+        result = self.tool(work, published, "--conditions", "nodev", "--jobs", "1",
+                           "--nice", "7", morphodev=fake)
+        self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+        with open(seen) as f:
+            nice, _, _, autogroup_nice = f.read().split()
+        self.assertEqual((nice, autogroup_nice), ("7", "7"))
+
     def test_an_unknown_condition_is_bad_input(self):
         work, published = self.folders()
         result = self.tool(work, published, "--conditions", "mr")
