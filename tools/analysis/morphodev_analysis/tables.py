@@ -60,24 +60,24 @@ def robustness_markdown(table):
     return "\n".join(lines) + "\n"
 
 
+def _write(stem, md, table, out_dir):
+    """Writes STEM.md (md) and STEM.csv (table); returns (md, paths)."""
+    md_path = out_dir / f"{stem}.md"
+    md_path.write_text(md, encoding="utf-8")
+    csv_path = out_dir / f"{stem}.csv"
+    table.to_csv(csv_path, index=False, float_format="%.6g")
+    return md, [md_path, csv_path]
+
+
 def write_comparison(table, out_dir, baseline_label, alpha):
     """Writes results_table.md and results_table.csv; returns (markdown text, paths)."""
-    md = comparison_markdown(table, baseline_label, alpha)
-    md_path = out_dir / "results_table.md"
-    md_path.write_text(md, encoding="utf-8")
-    csv_path = out_dir / "results_table.csv"
-    table.drop(columns=["stars"]).to_csv(csv_path, index=False, float_format="%.6g")
-    return md, [md_path, csv_path]
+    return _write("results_table", comparison_markdown(table, baseline_label, alpha),
+                  table.drop(columns=["stars"]), out_dir)
 
 
 def write_robustness(table, out_dir):
     """Writes robustness_table.md and robustness_table.csv; returns (markdown text, paths)."""
-    md = robustness_markdown(table)
-    md_path = out_dir / "robustness_table.md"
-    md_path.write_text(md, encoding="utf-8")
-    csv_path = out_dir / "robustness_table.csv"
-    table.to_csv(csv_path, index=False, float_format="%.6g")
-    return md, [md_path, csv_path]
+    return _write("robustness_table", robustness_markdown(table), table, out_dir)
 
 
 def paper_comparison(table):
@@ -136,9 +136,4 @@ def write_paper_comparison(table, out_dir):
     if "nodev" not in set(table.loc[table["verdict"] == "baseline", "condition"]):
         return None, []
     rows = paper_comparison(table)
-    md = paper_comparison_markdown(rows)
-    md_path = out_dir / "paper_comparison.md"
-    md_path.write_text(md, encoding="utf-8")
-    csv_path = out_dir / "paper_comparison.csv"
-    rows.to_csv(csv_path, index=False, float_format="%.6g")
-    return md, [md_path, csv_path]
+    return _write("paper_comparison", paper_comparison_markdown(rows), rows, out_dir)
