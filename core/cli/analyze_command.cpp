@@ -31,6 +31,7 @@ struct AnalyzeArguments {
   std::string curves;
   std::string out;
   std::string alpha;
+  std::string engines;
 };
 
 /// The folder holding analyze.py: $MORPHODEV_ANALYSIS_DIR, the install's share folder beside the
@@ -82,7 +83,8 @@ int analyze(const AnalyzeArguments& arguments) {
       {"--conditions", &arguments.conditions},
       {"--curves", &arguments.curves},
       {"--out", &arguments.out},
-      {"--alpha", &arguments.alpha}};
+      {"--alpha", &arguments.alpha},
+      {"--engines", &arguments.engines}};
   for (const auto& [flag, value] : options) {
     if (!value->empty()) {
       extra.emplace_back(flag);
@@ -120,6 +122,10 @@ void add_analyze_command(CLI::App& app, Action& action) {
                       "Comma-separated conditions of the fitness-curve figures");
   command->add_option("--out", arguments->out, "Output folder (default: FOLDER/analysis)");
   command->add_option("--alpha", arguments->alpha, "Significance level (default: 0.05)");
+  command->add_option("--engines", arguments->engines,
+                      "Comma-separated results folders of the same conditions on other physics "
+                      "backends: each backend's results and verdicts side by side "
+                      "(engines_table.md)");
   command->callback([arguments, &action] { action = [arguments] { return analyze(*arguments); }; });
 }
 

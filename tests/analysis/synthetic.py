@@ -21,7 +21,7 @@ def _write_csv(path, header, rows):
 
 def write_experiment(folder, name, finals, generations=30, development="development.none",
                      grow_until=None, parameter="leg_extension", write_summary=True,
-                     write_config=True):
+                     write_config=True, physics="physics.ode"):
     """One experiment folder whose run r ends with best fitness finals[r-1].
 
     The best curve rises towards the final value; a morphology column grows linearly until
@@ -32,7 +32,7 @@ def write_experiment(folder, name, finals, generations=30, development="developm
     if write_config:
         config = {"name": name, "seed": 1, "runs": len(finals), "generations": generations,
                   "development": {"plugin": development, "version": "1.0.0", "params": {}},
-                  "physics": {"plugin": "physics.ode"}, "fitness": {"plugin": "fitness.x"},
+                  "physics": {"plugin": physics}, "fitness": {"plugin": "fitness.x"},
                   "robot": "robots/quadruped_8dof.json", "morphodev_version": "0.1.0"}
         (folder / "experiment.json").write_text(json.dumps(config, indent=2), encoding="utf-8")
     rng = np.random.default_rng(abs(hash(name)) % 2**32)

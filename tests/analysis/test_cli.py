@@ -28,6 +28,17 @@ class AnalyzeCommand(TempDirCase):
         assert_image(self, self.tmp / "out" / "fitness_curves.png")
         assert_image(self, self.tmp / "out" / "robustness.pdf")
 
+    def test_passes_engines_on(self):
+        for engine in ("ode", "simbody"):
+            for name in ("nodev", "growth_60"):
+                synthetic.write_experiment(self.tmp / engine / name, name, synthetic.BASE_FINAL,
+                                           physics=f"physics.{engine}")
+        result = morphodev("analyze", self.tmp / "ode", "--engines", self.tmp / "simbody",
+                           "--out", self.tmp / "engines_out")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("physics.simbody vs physics.ode: U", result.stdout)
+        self.assertTrue((self.tmp / "engines_out" / "engines_table.csv").is_file())
+
     def test_bad_input_exits_with_2(self):
         result = morphodev("analyze", self.tmp / "nowhere")
         self.assertEqual(result.returncode, 2)

@@ -5,7 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import figures, genome_graph, result_files as rf, stats, style, tables
+from . import engines, figures, genome_graph, result_files as rf, stats, style, tables
 from .errors import InputError
 from .results import load_results, load_robustness
 
@@ -33,6 +33,9 @@ def parse_args(argv):
     p.add_argument("--authors-data", help="folder of the authors' single-run data drawn over "
                                           "NoDev, Growth-60 and MR-60 (default: the "
                                           "repository's data/paper_2020, when present)")
+    p.add_argument("--engines", help="comma-separated results folders of the same conditions on "
+                                     "other physics backends (e.g. results/paper_2020_simbody): "
+                                     "their results and verdicts beside DIR's, engines_table.*")
     return p.parse_args(argv)
 
 
@@ -150,6 +153,24 @@ def main(argv=None):
     if paper_md:
         written += paths
         print(paper_md)
+
+    if args.engines:
+        engine_sets = [(engines.engine_label(experiments, root), experiments)]
+        for folder in map(Path, _split(args.engines)):
+            others, other_notes = load_results(folder)
+            notes += [f"{folder}: {n}" for n in other_notes]
+            others = [e for e in others if e.name in names]
+            if not others:
+                raise InputError(folder, "--engines", f"expected results of the conditions "
+                                                      f"{', '.join(names)}; found none")
+            engine_sets.append((engines.engine_label(others, folder), others))
+        labels = [label for label, _ in engine_sets]
+        if len(set(labels)) < len(labels):
+            raise InputError(root, "--engines", f"expected results of different physics backends; "
+                                                f"got {', '.join(labels)}")
+        engines_md, paths = engines.write_engines(engine_sets, baseline, args.alpha, out_dir)
+        written += paths
+        print(engines_md)
 
     if args.curves:
         curve_names, missing = _resolve(_split(args.curves), names)

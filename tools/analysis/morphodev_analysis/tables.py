@@ -15,7 +15,7 @@ def format_p(p):
     return f"{p:.5f}"
 
 
-def _num(x, digits=3):
+def format_number(x, digits=3):
     return "—" if x is None or not np.isfinite(x) else f"{x:.{digits}f}"
 
 
@@ -43,8 +43,8 @@ def comparison_markdown(table, baseline_label, alpha):
     lines.append("|---|---|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
         u = "—" if not np.isfinite(r["U"]) else f"{r['U']:g}"
-        lines.append(f"| {r['label']} | {int(r['n'])} | {_num(r['median'])} | {_num(r['q25'])} | "
-                     f"{_num(r['q75'])} | {u} | {format_p(r['p_value'])} | "
+        lines.append(f"| {r['label']} | {int(r['n'])} | {format_number(r['median'])} | "
+                     f"{format_number(r['q25'])} | {format_number(r['q75'])} | {u} | {format_p(r['p_value'])} | "
                      f"{format_p(r['p_normal_cc'])} | {r['verdict'] or '—'} |")
     return "\n".join(lines) + "\n"
 
@@ -56,11 +56,12 @@ def robustness_markdown(table):
              "|---|---|---|---|---|---|---|"]
     for _, r in table.iterrows():
         lines.append(f"| {r['label']} | {r['perturbation']} | {_amount(r['amount'])} | {int(r['n'])} | "
-                     f"{_num(r['median'])} | {_num(r['q25'])} | {_num(r['q75'])} |")
+                     f"{format_number(r['median'])} | {format_number(r['q25'])} | "
+                     f"{format_number(r['q75'])} |")
     return "\n".join(lines) + "\n"
 
 
-def _write(stem, md, table, out_dir):
+def write_markdown_and_csv(stem, md, table, out_dir):
     """Writes STEM.md (md) and STEM.csv (table); returns (md, paths)."""
     md_path = out_dir / f"{stem}.md"
     md_path.write_text(md, encoding="utf-8")
@@ -71,13 +72,14 @@ def _write(stem, md, table, out_dir):
 
 def write_comparison(table, out_dir, baseline_label, alpha):
     """Writes results_table.md and results_table.csv; returns (markdown text, paths)."""
-    return _write("results_table", comparison_markdown(table, baseline_label, alpha),
-                  table.drop(columns=["stars"]), out_dir)
+    return write_markdown_and_csv("results_table",
+                                  comparison_markdown(table, baseline_label, alpha),
+                                  table.drop(columns=["stars"]), out_dir)
 
 
 def write_robustness(table, out_dir):
     """Writes robustness_table.md and robustness_table.csv; returns (markdown text, paths)."""
-    return _write("robustness_table", robustness_markdown(table), table, out_dir)
+    return write_markdown_and_csv("robustness_table", robustness_markdown(table), table, out_dir)
 
 
 def paper_comparison(table):
@@ -124,7 +126,8 @@ def paper_comparison_markdown(rows):
                          f"{r['paper_verdict']} | 0 | no results here | | | | | |")
             continue
         lines.append(f"| {r['label']} | {paper_u} | {format_p(r['paper_p'])} | {r['paper_verdict']} | "
-                     f"{r['n']} | {_num(r['median'])} [{_num(r['q25'])}, {_num(r['q75'])}] | {u} | "
+                     f"{r['n']} | {format_number(r['median'])} [{format_number(r['q25'])}, "
+                     f"{format_number(r['q75'])}] | {u} | "
                      f"{format_p(r['p_normal_cc'])} | {format_p(r['p_value'])} | "
                      f"{r['verdict'] or '—'} | {same} |")
     return "\n".join(lines) + "\n"
@@ -136,4 +139,4 @@ def write_paper_comparison(table, out_dir):
     if "nodev" not in set(table.loc[table["verdict"] == "baseline", "condition"]):
         return None, []
     rows = paper_comparison(table)
-    return _write("paper_comparison", paper_comparison_markdown(rows), rows, out_dir)
+    return write_markdown_and_csv("paper_comparison", paper_comparison_markdown(rows), rows, out_dir)
