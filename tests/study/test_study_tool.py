@@ -100,10 +100,29 @@ class Study(unittest.TestCase):
         self.assertIn("growth/run-02: resumed", result.stdout)
         self.assertIn("growth/run-01: started", result.stdout)
         self.assert_same_as_reference(published)
+        os.remove(os.path.join(published, "growth", "summary.csv"))
         again = self.tool(work, published)
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
         self.assertIn("0 runs to do", again.stdout)
         self.assertNotIn("started", again.stdout)
+        self.assertEqual(read(os.path.join(published, "growth", "summary.csv")),
+                         read(os.path.join(self.reference, "growth", "summary.csv")))
+
+    def test_a_condition_is_summarised_when_its_last_run_is_published(self):
+        work, published = self.folders()
+        seen = os.path.join(self.tmp, "summary_seen")
+        wrapper = os.path.join(self.tmp, "recording_morphodev")
+        with open(wrapper, "w") as f:
+            f.write("#!/bin/sh\n"
+                    f"test -f {published}/nodev/summary.csv && echo yes >> {seen} "
+                    f"|| echo no >> {seen}\n"
+                    f'exec {EXE} "$@"\n')
+        os.chmod(wrapper, 0o755)
+        result = self.tool(work, published, "--jobs", "1", morphodev=wrapper)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        with open(seen) as f:  # three nodev runs, then three growth runs
+            self.assertEqual(f.read().split(), ["no", "no", "no", "yes", "yes", "yes"])
+        self.assert_same_as_reference(published)
 
     def test_conditions_chooses_and_orders(self):
         work, published = self.folders()
@@ -137,7 +156,7 @@ class Study(unittest.TestCase):
         self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
         with open(seen) as f:
             nice, _, _, autogroup_nice = f.read().split()
-        self.assertEqual((nice, autogroup_nice), ("7", "7"))
+        self.assertEqual((int(nice), autogroup_nice), (min(os.nice(0) + 7, 19), "7"))
 
     def test_an_unknown_condition_is_bad_input(self):
         work, published = self.folders()
