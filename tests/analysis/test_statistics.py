@@ -99,7 +99,7 @@ class SuiteTable(TempDirCase):
     def test_markdown_table_is_written_and_printed(self):
         md = (self.tmp / "out" / "results_table.md").read_text(encoding="utf-8")
         self.assertIn("| condition | n | median (m) | q25 (m) | q75 (m) | U | p-value | "
-                      "p (paper's test) | verdict |", md)
+                      "p (paper's test) | A [95 % interval] | verdict |", md)
         for label in ("NoDev", "Growth-20", "Growth-60", "MR-20", "MR-60"):
             self.assertIn(f"| {label} |", md)
             self.assertIn(f"| {label} |", self.result.stdout)
@@ -189,28 +189,31 @@ class PaperComparisonTest(TempDirCase):
     def test_a_reproduced_verdict_is_the_same(self):
         worse, better = samples_with_u(85)
         md, paths = self.compare(better, worse)
-        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 20 |", md)
-        self.assertIn("| 85 | 0.00195 | 0.00143 | better than NoDev | yes |", md)
+        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 0.79 | 20 |", md)
+        self.assertIn("| 85 | 0.00195 | 0.00143 | 0.79 [", md)
+        self.assertIn("| better than NoDev | yes | yes |", md)
         self.assertEqual([p.name for p in paths], ["paper_comparison.md", "paper_comparison.csv"])
         self.assertTrue(all(p.is_file() for p in paths))
 
     def test_a_different_verdict_is_marked(self):
         worse, better = samples_with_u(85)
         md, _ = self.compare(worse, better)
-        self.assertIn("| 85 | 0.00195 | 0.00143 | worse than NoDev | **no** |", md)
+        self.assertIn("| 85 | 0.00195 | 0.00143 | 0.21 [", md)
+        self.assertIn("| worse than NoDev | **no** | **no** |", md)
 
     def test_an_incomplete_condition_is_not_judged(self):
         worse, better = samples_with_u(85)
         md, _ = self.compare(better[:10], worse)
-        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 10 |", md)
+        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 0.79 | 10 |", md)
         row = next(line for line in md.splitlines() if line.startswith("| Growth-60 |"))
-        self.assertTrue(row.endswith("| not significant | — |"), row)
+        self.assertTrue(row.endswith("| not significant | — | — |"), row)
 
     def test_every_condition_the_paper_reports_has_a_row(self):
         worse, better = samples_with_u(85)
         md, _ = self.compare(better, worse)
-        self.assertIn("| MR-60 | 170 | 0.42488 | not significant | 0 | no results here |", md)
-        self.assertIn("| MR-20 | — | — | not significant | 0 | no results here |", md)
+        self.assertIn("| MR-60 | 170 | 0.42488 | not significant | 0.42/0.57 | 0 | no results here |",
+                      md)
+        self.assertIn("| MR-20 | — | — | not significant | — | 0 | no results here |", md)
         self.assertEqual(md.count("| no results here |"), len(paper_2020.PUBLISHED) - 1)
 
     def test_without_a_nodev_baseline_there_is_no_paper_table(self):
@@ -218,6 +221,41 @@ class PaperComparisonTest(TempDirCase):
         table = stats.comparison_table([FakeExperiment("growth_20", worse),
                                         FakeExperiment("growth_60", better)], "growth_20")
         self.assertEqual(tables.write_paper_comparison(table, self.tmp), (None, []))
+
+
+class SuperiorityTest(unittest.TestCase):
+    """The effect size beside each test: A = U / (n1 n2) and its bootstrap interval."""
+
+    def test_a_is_u_over_the_pairs(self):
+        a, b = samples_with_u(85)
+        value, low, high = stats.superiority(a, b)
+        self.assertAlmostEqual(value, 85 / 400)
+        self.assertLess(low, value)
+        self.assertGreater(high, value)
+
+    def test_the_interval_narrows_with_more_runs(self):
+        a, b = samples_with_u(85)
+        _, low, high = stats.superiority(a, b)
+        _, low4, high4 = stats.superiority(a * 4, b * 4)
+        self.assertLess(high4 - low4, high - low)
+
+    def test_the_same_data_give_the_same_interval(self):
+        a, b = samples_with_u(140)
+        self.assertEqual(stats.superiority(a, b), stats.superiority(a, b))
+
+    def test_ties_count_half_and_constant_samples_have_no_spread(self):
+        self.assertEqual(stats.superiority([1.0, 2.0], [2.0, 3.0])[0], 0.125)
+        self.assertEqual(stats.superiority([1.0] * 5, [1.0] * 5), (0.5, 0.5, 0.5))
+
+    def test_one_run_has_no_interval(self):
+        value, low, high = stats.superiority([2.0], [1.0, 3.0])
+        self.assertEqual(value, 0.5)
+        self.assertTrue(np.isnan(low) and np.isnan(high))
+
+    def test_the_paper_effect_follows_its_verdict(self):
+        self.assertEqual(paper_2020.published_superiority("growth_60"), (1 - 85 / 400,))
+        self.assertEqual(paper_2020.published_superiority("mr_60"), (170 / 400, 1 - 170 / 400))
+        self.assertEqual(paper_2020.published_superiority("mr_20"), ())
 
 
 class FakeExperiment:

@@ -23,3 +23,18 @@ PUBLISHED = {
     "mr_100": (None, None, "not significant"),
     "mr_120": (None, None, "not significant"),
 }
+
+
+def published_superiority(condition):
+    """The paper's effect as probabilities of superiority over NoDev, A = U / (20 x 20) for the
+    condition's sample: one value when the verdict gives the direction, both directions when
+    it does not, () when the paper gives no U."""
+    u, _, verdict = PUBLISHED[condition]
+    if u is None:
+        return ()
+    smaller = u / (RUNS * RUNS)
+    if verdict.startswith("better"):
+        return (1 - smaller,)
+    if verdict.startswith("worse"):
+        return (smaller,)
+    return (smaller, 1 - smaller)

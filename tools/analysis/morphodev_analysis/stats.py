@@ -54,6 +54,42 @@ def normal_cc_p(u, n_a, n_b):
     return float(min(1.0, 2.0 * stats.norm.sf(z)))
 
 
+def _superiority(x, y, axis=-1):
+    """P(X > Y) + P(X = Y) / 2 over all pairs, along axis (vectorised for scipy's bootstrap)."""
+    x = np.moveaxis(np.asarray(x, dtype=float), axis, -1)
+    y = np.moveaxis(np.asarray(y, dtype=float), axis, -1)
+    greater = (x[..., :, None] > y[..., None, :]).mean(axis=(-2, -1))
+    equal = (x[..., :, None] == y[..., None, :]).mean(axis=(-2, -1))
+    return greater + 0.5 * equal
+
+
+#: Resamples of the bootstrap interval of the probability of superiority, and its seed.
+BOOTSTRAP_RESAMPLES = 10000
+BOOTSTRAP_SEED = 2020
+
+
+def superiority(a, b, level=0.95):
+    """(A, low, high): the probability that a run of a ends above a run of b (ties count half;
+    A = U_a / (n_a n_b), the effect size of the Mann-Whitney test, 0.5 for no difference) and its
+    percentile bootstrap interval at level (scipy.stats.bootstrap, runs resampled within each
+    sample, fixed seed: the same data give the same interval; none for a sample of one run)."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    if len(a) == 0 or len(b) == 0:
+        return np.nan, np.nan, np.nan
+    value = float(_superiority(a, b))
+    if min(len(a), len(b)) < 2:
+        return value, np.nan, np.nan
+    if np.all(np.concatenate([a, b]) == a[0]):
+        return value, value, value
+    result = stats.bootstrap((a, b), _superiority, vectorized=True, paired=False,
+                             n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=level,
+                             method="percentile",
+                             random_state=np.random.default_rng(BOOTSTRAP_SEED))
+    interval = result.confidence_interval
+    return value, float(interval.low), float(interval.high)
+
+
 def stars(p):
     """Significance stars: *** p<0.001, ** p<0.01, * p<0.05, 'n.s.' otherwise."""
     if p is None or not np.isfinite(p):
@@ -86,7 +122,8 @@ def verdict(p, median, base_median, u, n_a, n_b, alpha, base_label):
 def comparison_table(experiments, baseline=None, alpha=0.05):
     """One row per condition: condition, label, n, median, q25, q75, U, p_value (exact test when
     it applies, see mann_whitney; its method in test), p_normal_cc (the paper's normal
-    approximation, see normal_cc_p), stars and verdict (both from p_value)."""
+    approximation, see normal_cc_p), A, A_low, A_high (probability of superiority over the
+    baseline and its 95 % interval, see superiority), stars and verdict (both from p_value)."""
     base = next((e for e in experiments if e.name == baseline), None)
     base_values = base.final_best() if base is not None else None
     base_label = style.label(baseline) if baseline else ""
@@ -97,12 +134,14 @@ def comparison_table(experiments, baseline=None, alpha=0.05):
         n, median, q25, q75 = describe(values)
         row = {"condition": exp.name, "label": style.label(exp.name), "n": n, "median": median,
                "q25": q25, "q75": q75, "U": np.nan, "p_value": np.nan, "test": "",
-               "p_normal_cc": np.nan,
+               "p_normal_cc": np.nan, "A": np.nan, "A_low": np.nan, "A_high": np.nan,
                "stars": "", "verdict": ""}
         if base is not None and exp is base:
             row["verdict"] = "baseline"
         elif base is not None:
             u, p, method = mann_whitney(values, base_values)
+            a, low, high = superiority(values, base_values)
+            row.update(A=a, A_low=low, A_high=high)
             row.update(U=u, p_value=p, test=method, stars=stars(p),
                        p_normal_cc=normal_cc_p(u, n, len(base_values)),
                        verdict=verdict(p, median, base_median, u, n, len(base_values), alpha,

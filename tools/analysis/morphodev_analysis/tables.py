@@ -23,6 +23,15 @@ def _amount(a):
     return f"{a:+.0%}" if a else "0%"
 
 
+def superiority_cell(r):
+    """"A [low, high]" of a table row, "—" without a test."""
+    if not np.isfinite(r["A"]):
+        return "—"
+    interval = (f" [{format_number(r['A_low'], 2)}, {format_number(r['A_high'], 2)}]"
+                if np.isfinite(r["A_low"]) else "")
+    return f"{format_number(r['A'], 2)}{interval}"
+
+
 def comparison_markdown(table, baseline_label, alpha):
     """The comparison table laid out like the paper's (docs/study.md#results), with a caption line."""
     lines = []
@@ -33,19 +42,22 @@ def comparison_markdown(table, baseline_label, alpha):
                      "(else the normal approximation with tie and continuity correction); "
                      "p (paper's test): the normal approximation with continuity correction "
                      "and no tie correction, the test whose values the paper published. "
-                     "The verdict uses the first.")
+                     "The verdict uses the first. A: the probability that a run of the "
+                     "condition ends above a baseline run (U / (n1 n2), ties half; 0.5: no "
+                     "difference), with its 95 % bootstrap interval.")
     else:
         lines.append("Final-generation best fitness (distance travelled, m) per condition; "
                      "no baseline, so no tests.")
     lines.append("")
     lines.append("| condition | n | median (m) | q25 (m) | q75 (m) | U | p-value | p (paper's test) "
-                 "| verdict |")
-    lines.append("|---|---|---|---|---|---|---|---|---|")
+                 "| A [95 % interval] | verdict |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
         u = "—" if not np.isfinite(r["U"]) else f"{r['U']:g}"
         lines.append(f"| {r['label']} | {int(r['n'])} | {format_number(r['median'])} | "
                      f"{format_number(r['q25'])} | {format_number(r['q75'])} | {u} | {format_p(r['p_value'])} | "
-                     f"{format_p(r['p_normal_cc'])} | {r['verdict'] or '—'} |")
+                     f"{format_p(r['p_normal_cc'])} | {superiority_cell(r)} | "
+                     f"{r['verdict'] or '—'} |")
     return "\n".join(lines) + "\n"
 
 
@@ -85,24 +97,34 @@ def write_robustness(table, out_dir):
 def paper_comparison(table):
     """The paper's test results beside morphodev's, one row per condition the paper reports
     (table: comparison_table against NoDev; a condition without results here has n 0). U is
-    the smaller of the two U statistics, as the paper prints it; same_verdict is None while
-    morphodev's n differs from the paper's."""
+    the smaller of the two U statistics, as the paper prints it; paper_A the paper's
+    probabilities of superiority (paper_2020.published_superiority, "/"-separated when the
+    direction is not published) and paper_A_inside whether one lies in morphodev's 95 %
+    interval; same_verdict and paper_A_inside are None while morphodev's n differs from the
+    paper's."""
     n_base = int(table.loc[table["verdict"] == "baseline", "n"].iloc[0])
     ours = table.set_index("condition")
     rows = []
     for condition, (paper_u, paper_p, paper_verdict) in paper_2020.PUBLISHED.items():
+        paper_a = paper_2020.published_superiority(condition)
         row = {"condition": condition, "label": style.label(condition), "paper_U": paper_u,
-               "paper_p": paper_p, "paper_verdict": paper_verdict, "n": 0, "median": np.nan,
+               "paper_p": paper_p, "paper_verdict": paper_verdict,
+               "paper_A": "/".join(f"{a:.2f}" for a in paper_a), "n": 0, "median": np.nan,
                "q25": np.nan, "q75": np.nan, "U": np.nan, "p_normal_cc": np.nan,
-               "p_value": np.nan, "verdict": "", "same_verdict": None}
+               "p_value": np.nan, "A": np.nan, "A_low": np.nan, "A_high": np.nan, "verdict": "",
+               "same_verdict": None, "paper_A_inside": None}
         if condition in ours.index:
             r = ours.loc[condition]
             u = r["U"]
             complete = int(r["n"]) == paper_2020.RUNS and n_base == paper_2020.RUNS
             row.update(n=int(r["n"]), median=r["median"], q25=r["q25"], q75=r["q75"],
                        U=min(u, r["n"] * n_base - u) if np.isfinite(u) else np.nan,
-                       p_normal_cc=r["p_normal_cc"], p_value=r["p_value"], verdict=r["verdict"],
-                       same_verdict=(r["verdict"] == paper_verdict) if complete else None)
+                       p_normal_cc=r["p_normal_cc"], p_value=r["p_value"], A=r["A"],
+                       A_low=r["A_low"], A_high=r["A_high"], verdict=r["verdict"])
+            if complete:
+                row["same_verdict"] = r["verdict"] == paper_verdict
+                if paper_a:
+                    row["paper_A_inside"] = any(r["A_low"] <= a <= r["A_high"] for a in paper_a)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -112,24 +134,31 @@ def paper_comparison_markdown(rows):
     lines = ["The paper's Mann-Whitney tests against NoDev (n = 20 + 20; U the smaller of the two "
              "U statistics, p the normal approximation with continuity correction) beside "
              "morphodev's final-generation best fitness (m) and the same tests; p (exact): the "
-             "exact test, which morphodev's verdict uses. \"same\" is left open while a "
-             "condition has fewer than 20 runs.", "",
-             "| condition | paper U | paper p | paper verdict | n | median [q25, q75] (m) | U | "
-             "p (paper's test) | p (exact) | verdict | same |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "exact test, which morphodev's verdict uses. A: the probability that a run of the "
+             "condition ends above a NoDev run (U / 400; the paper's in both directions where "
+             "it does not give the direction), morphodev's with its 95 % bootstrap interval; "
+             "\"paper's A inside\": whether the paper's effect lies in that interval. The last "
+             "two columns are left open while a condition has fewer than 20 runs.", "",
+             "| condition | paper U | paper p | paper verdict | paper A | n | "
+             "median [q25, q75] (m) | U | p (paper's test) | p (exact) | A [95 % interval] | "
+             "verdict | same verdict | paper's A inside |",
+             "|" + "---|" * 14]
+    answer = {True: "yes", False: "**no**"}
     for _, r in rows.iterrows():
-        paper_u = "—" if r["paper_U"] is None or not np.isfinite(r["paper_U"]) else f"{r['paper_U']:g}"
-        u = "—" if not np.isfinite(r["U"]) else f"{r['U']:g}"
-        same = {True: "yes", False: "**no**"}.get(r["same_verdict"], "—")
+        paper_u = ("—" if r["paper_U"] is None or not np.isfinite(r["paper_U"])
+                   else f"{r['paper_U']:g}")
+        paper = (f"| {r['label']} | {paper_u} | {format_p(r['paper_p'])} | {r['paper_verdict']} | "
+                 f"{r['paper_A'] or '—'} |")
         if not r["n"]:
-            lines.append(f"| {r['label']} | {paper_u} | {format_p(r['paper_p'])} | "
-                         f"{r['paper_verdict']} | 0 | no results here | | | | | |")
+            lines.append(f"{paper} 0 | no results here | | | | | | | |")
             continue
-        lines.append(f"| {r['label']} | {paper_u} | {format_p(r['paper_p'])} | {r['paper_verdict']} | "
-                     f"{r['n']} | {format_number(r['median'])} [{format_number(r['q25'])}, "
-                     f"{format_number(r['q75'])}] | {u} | "
+        u = "—" if not np.isfinite(r["U"]) else f"{r['U']:g}"
+        lines.append(f"{paper} {r['n']} | {format_number(r['median'])} "
+                     f"[{format_number(r['q25'])}, {format_number(r['q75'])}] | {u} | "
                      f"{format_p(r['p_normal_cc'])} | {format_p(r['p_value'])} | "
-                     f"{r['verdict'] or '—'} | {same} |")
+                     f"{superiority_cell(r)} | {r['verdict'] or '—'} | "
+                     f"{answer.get(r['same_verdict'], '—')} | "
+                     f"{answer.get(r['paper_A_inside'], '—')} |")
     return "\n".join(lines) + "\n"
 
 
