@@ -25,6 +25,18 @@ def read(path):
         return f.read()
 
 
+def autogroups_writable():
+    """True when this process may set its session's autogroup nice (it writes the current one)."""
+    try:
+        with open("/proc/self/autogroup") as f:
+            current = f.read().split()[-1]
+        with open("/proc/self/autogroup", "w") as f:
+            f.write(current)
+        return True
+    except OSError:
+        return False
+
+
 class Study(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -140,8 +152,9 @@ class Study(unittest.TestCase):
         self.assertIn("nodev/run-01: failed, exit 1: /bin/false run", result.stdout)
         self.assertFalse(os.path.exists(os.path.join(published, "nodev", "run-01")))
 
-    @unittest.skipUnless(os.path.exists("/proc/self/autogroup"), "no scheduler autogroups")
     def test_nice_reaches_the_runs_and_their_autogroup(self):
+        if not autogroups_writable():
+            self.skipTest("no scheduler autogroups, or not allowed to set them here")
         work, published = self.folders()
         seen = os.path.join(self.tmp, "seen_nice")
         fake = os.path.join(self.tmp, "fake_morphodev")
