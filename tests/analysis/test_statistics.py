@@ -189,7 +189,7 @@ class PaperComparisonTest(TempDirCase):
     def test_a_reproduced_verdict_is_the_same(self):
         worse, better = samples_with_u(85)
         md, paths = self.compare(better, worse)
-        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 0.79 | 20 |", md)
+        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 0.7875 | 20 |", md)
         self.assertIn("| 85 | 0.00195 | 0.00143 | 0.79 [", md)
         self.assertIn("| better than NoDev | yes | yes |", md)
         self.assertEqual([p.name for p in paths], ["paper_comparison.md", "paper_comparison.csv"])
@@ -204,14 +204,14 @@ class PaperComparisonTest(TempDirCase):
     def test_an_incomplete_condition_is_not_judged(self):
         worse, better = samples_with_u(85)
         md, _ = self.compare(better[:10], worse)
-        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 0.79 | 10 |", md)
+        self.assertIn("| Growth-60 | 85 | 0.00195 | better than NoDev | 0.7875 | 10 |", md)
         row = next(line for line in md.splitlines() if line.startswith("| Growth-60 |"))
         self.assertTrue(row.endswith("| not significant | — | — |"), row)
 
     def test_every_condition_the_paper_reports_has_a_row(self):
         worse, better = samples_with_u(85)
         md, _ = self.compare(better, worse)
-        self.assertIn("| MR-60 | 170 | 0.42488 | not significant | 0.42/0.57 | 0 | no results here |",
+        self.assertIn("| MR-60 | 170 | 0.42488 | not significant | 0.425/0.575 | 0 | no results here |",
                       md)
         self.assertIn("| MR-20 | — | — | not significant | — | 0 | no results here |", md)
         self.assertEqual(md.count("| no results here |"), len(paper_2020.PUBLISHED) - 1)

@@ -109,7 +109,7 @@ def paper_comparison(table):
         paper_a = paper_2020.published_superiority(condition)
         row = {"condition": condition, "label": style.label(condition), "paper_U": paper_u,
                "paper_p": paper_p, "paper_verdict": paper_verdict,
-               "paper_A": "/".join(f"{a:.2f}" for a in paper_a), "n": 0, "median": np.nan,
+               "paper_A": "/".join(f"{a:.4g}" for a in paper_a), "n": 0, "median": np.nan,
                "q25": np.nan, "q75": np.nan, "U": np.nan, "p_normal_cc": np.nan,
                "p_value": np.nan, "A": np.nan, "A_low": np.nan, "A_high": np.nan, "verdict": "",
                "same_verdict": None, "paper_A_inside": None}
