@@ -12,11 +12,14 @@ if(TARGET morphodev)
   set_tests_properties(study:study_tool PROPERTIES ENVIRONMENT "${study_env}" LABELS study
                                                    TIMEOUT 600)
   # The study's published results: the first generations of one run per development kind.
-  if(EXISTS ${PROJECT_SOURCE_DIR}/results/paper_2020)
-    add_test(NAME study:reproduce_published
-             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/reproduce
-                     ${PROJECT_SOURCE_DIR}/results/paper_2020 --generations 3
-                     --morphodev $<TARGET_FILE:morphodev>)
-    set_tests_properties(study:reproduce_published PROPERTIES LABELS study TIMEOUT 900)
-  endif()
+  foreach(published paper_2020 paper_2020_simbody)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/results/${published})
+      add_test(NAME study:reproduce_published_${published}
+               COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/reproduce
+                       ${PROJECT_SOURCE_DIR}/results/${published} --generations 3
+                       --morphodev $<TARGET_FILE:morphodev>)
+      set_tests_properties(study:reproduce_published_${published} PROPERTIES LABELS study
+                                                                             TIMEOUT 900)
+    endif()
+  endforeach()
 endif()
