@@ -168,7 +168,8 @@ def main(argv=None):
         if len(set(labels)) < len(labels):
             raise InputError(root, "--engines", f"expected results of different physics backends; "
                                                 f"got {', '.join(labels)}")
-        engines_md, paths = engines.write_engines(engine_sets, baseline, args.alpha, out_dir)
+        engines_md, paths = engines.write_engines(engine_sets, baseline, args.alpha, out_dir,
+                                                  reference_table=table)
         written += paths
         print(engines_md)
 

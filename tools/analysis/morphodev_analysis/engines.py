@@ -15,13 +15,15 @@ def engine_label(experiments, folder):
     return plugins.pop() if len(plugins) == 1 and "" not in plugins else folder.name
 
 
-def engines_table(engine_sets, baseline, alpha):
+def engines_table(engine_sets, baseline, alpha, reference_table=None):
     """engine_sets: [(label, experiments)], the first the reference. One row per condition the
     reference has: per backend n, median, q25, q75 and its verdict against that backend's own
     baseline; and for every other backend the two-sided Mann-Whitney test of the condition's
-    final fitness against the reference's (U of the other backend, p as in stats.mann_whitney)."""
-    tables = [(label, stats.comparison_table(exps, baseline, alpha).set_index("condition"))
-              for label, exps in engine_sets]
+    final fitness against the reference's (U of the other backend, p as in stats.mann_whitney).
+    reference_table: the reference's comparison_table when the caller has it already."""
+    tables = [(label, (reference_table if k == 0 and reference_table is not None
+                       else stats.comparison_table(exps, baseline, alpha)).set_index("condition"))
+              for k, (label, exps) in enumerate(engine_sets)]
     finals = [{e.name: e.final_best() for e in exps} for _, exps in engine_sets]
     reference_label = tables[0][0]
     rows = []
@@ -75,9 +77,9 @@ def engines_markdown(table, labels, alpha):
     return "\n".join(lines) + "\n"
 
 
-def write_engines(engine_sets, baseline, alpha, out_dir):
+def write_engines(engine_sets, baseline, alpha, out_dir, reference_table=None):
     """Writes engines_table.md and engines_table.csv; returns (markdown text, paths)."""
-    table = engines_table(engine_sets, baseline, alpha)
+    table = engines_table(engine_sets, baseline, alpha, reference_table)
     labels = [label for label, _ in engine_sets]
     return write_markdown_and_csv("engines_table", engines_markdown(table, labels, alpha), table,
                                   out_dir)
