@@ -4,6 +4,7 @@ are reported."""
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -29,9 +30,11 @@ def autogroups_writable():
     """True when this process may set its session's autogroup nice (it writes the current one)."""
     try:
         with open("/proc/self/autogroup") as f:
-            current = f.read().split()[-1]
+            current = re.search(r"\bnice (-?\d+)", f.read())
+        if current is None:  # a kernel (or sandbox) that lists no autogroup there
+            return False
         with open("/proc/self/autogroup", "w") as f:
-            f.write(current)
+            f.write(current.group(1))
         return True
     except OSError:
         return False
