@@ -95,8 +95,10 @@ NeatParameters neat_2002_parameters(bool large_population) {
   // do not reproduce; champions of species of more than five copied; weights mutated in 80 %
   // of genomes, each perturbed (90 %) or replaced (10 %); disabled genes stay disabled with
   // 75 %; 25 % of offspring by mutation only; interspecies mating 0.001; add-node 0.03,
-  // add-link 0.05; matching genes inherited randomly; sigmoid slope 4.9. Not in the paper, from
-  // its released code: survival 20 % (parents uniform among the best floor(0.2 n) + 1),
+  // add-link 0.05; matching genes inherited randomly; sigmoid slope 4.9. Not in the paper:
+  // survival 30 % (parents uniform among the best floor(0.3 n) + 1; its released code's files
+  // use 20 % for XOR and double pole, 40 % for double pole without velocities; 30 % is the one
+  // value for all three, measured in docs/neat-benchmarks.md). From its released code:
   // mutation power 2.5, weights capped at +-8, 80 % of mated offspring mutated, add-neuron
   // never splits a bias link and, in genomes of fewer than 15 links, prefers the oldest link;
   // after 20 generations without a new population record only the two best species reproduce.
@@ -121,7 +123,7 @@ NeatParameters neat_2002_parameters(bool large_population) {
   p.kill_worst_species = false;
   p.kill_worst_species_each = 0;
   p.population_stagnation_age = 20;
-  p.survival_rate = 0.2;
+  p.survival_rate = 0.3;
   p.parent_selection = ParentSelection::uniform;
   p.nonpositive_fitness = NonpositiveFitness::shift;
   p.crossover_rate = 0.75;
