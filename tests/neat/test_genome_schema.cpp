@@ -14,12 +14,15 @@ TEST_CASE("genome schema: every key Genome::to_json writes is declared in the sc
   REQUIRE(in.good());
   const nlohmann::json schema = nlohmann::json::parse(in);
   NeatParameters p;
+  p.compatibility_mutation_num = true;  // writes a link's mutation_num too
   InnovationDatabase db(5);
   Rng rng(2);
   Genome g = Genome::minimal(3, 2, p, db, rng);
   for (int i = 0; i < 10; ++i) g.mutate(p, db, rng);
   REQUIRE(g.num_hidden() > 0);
+  REQUIRE(g.mutate_add_neuron(p, db, rng));
   const nlohmann::json j = g.to_json();
+  REQUIRE(j.dump().find("mutation_num") != std::string::npos);
   const auto& props = schema.at("properties");
   for (auto it = j.begin(); it != j.end(); ++it) REQUIRE(props.contains(it.key()));
   const auto& neuron_props = props.at("neurons").at("items").at("properties");

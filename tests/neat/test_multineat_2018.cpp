@@ -105,7 +105,7 @@ TEST_CASE("multineat 2018: neuron_bias_in_activation") {
   g.add_neuron({0, NeuronType::input, 0.0, Activation::linear, 1.0});
   g.add_neuron({1, NeuronType::bias, 0.0, Activation::linear, 1.0});
   g.add_neuron({2, NeuronType::output, 0.75, Activation::unsigned_sigmoid, 1.0});
-  g.add_link({0, 0, 2, 2.0, true, false});
+  g.add_link({0, 0, 2, 2.0, true, false, {}});
   const double in[2] = {0.5, 1.0};
   Network with(g, true), without(g, false);
   with.set_inputs(in, 2);

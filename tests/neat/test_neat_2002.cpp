@@ -349,3 +349,166 @@ TEST_CASE("neat 2002: the species champion test moves on to species not yet test
   }
   REQUIRE(bench::genome_to_test(pop, bench::ChampionTest::best, checked) == 0);
 }
+
+namespace {
+
+/// One generation's new links: add-link on 200 genomes (seeds first..first+199) that share one
+/// database.
+std::vector<LinkGene> one_generation_of_links(const NeatParameters& p, InnovationDatabase& db,
+                                              std::uint64_t first = 1) {
+  std::vector<LinkGene> added;
+  for (std::uint64_t seed = first; seed < first + 200; ++seed) {
+    Rng rng(seed);
+    Genome g = Genome::minimal(3, 2, p, db, rng);
+    g.add_hidden_layer(1, p, db, rng);
+    const std::size_t before = g.links().size();
+    g.mutate_add_link(p, db, rng);
+    if (g.links().size() > before) added.push_back(g.links().back());
+  }
+  return added;
+}
+
+/// The weights each (from, to) pair got, pair by pair.
+std::map<std::pair<int, int>, std::set<double>> weights_by_pair(const std::vector<LinkGene>& ls) {
+  std::map<std::pair<int, int>, std::set<double>> out;
+  for (const LinkGene& l : ls) out[{l.from, l.to}].insert(l.weight);
+  return out;
+}
+
+/// A genome from JSON text: the bias, 1 output, one link of the given weight and mutation_num.
+Genome one_link(double weight, const char* mutation_num) {
+  std::string link = R"({"innovation":0,"from":0,"to":1,"weight":)" + std::to_string(weight);
+  if (mutation_num) link += std::string(R"(,"mutation_num":)") + mutation_num;
+  return Genome::from_json(nlohmann::json::parse(
+      R"({"format":"morphodev-genome","version":1,"neurons":[{"id":0,"type":"bias"},)"
+      R"({"id":1,"type":"output"}],"links":[)" +
+      link + "}]}"));
+}
+
+}  // namespace
+
+TEST_CASE("neat 2002: new_link_weight_shared gives a generation's same new link one weight") {
+  NeatParameters p;
+  p.recurrent_prob = 0.0;
+  p.weight_replacement_max_power = 4.0;
+  p.max_weight = 8.0;
+  InnovationDatabase db(5);
+  const auto drawn = weights_by_pair(one_generation_of_links(p, db));
+  REQUIRE(
+      std::any_of(drawn.begin(), drawn.end(), [](const auto& e) { return e.second.size() > 1; }));
+
+  p.new_link_weight_shared = true;
+  InnovationDatabase shared_db(5);
+  const std::vector<LinkGene> first = one_generation_of_links(p, shared_db);
+  REQUIRE(first.size() > 50);
+  const auto shared = weights_by_pair(first);
+  for (const auto& [pair, weights] : shared) REQUIRE(weights.size() == 1);
+  for (const LinkGene& l : first) REQUIRE_FALSE(l.mutation_num);  // compatibility_mutation_num off
+
+  shared_db.start_generation();  // the next generation draws anew
+  const auto next = weights_by_pair(one_generation_of_links(p, shared_db, 201));
+  REQUIRE(next.size() == shared.size());
+  for (const auto& [pair, weights] : next) {
+    REQUIRE(weights.size() == 1);
+    REQUIRE(*weights.begin() != *shared.at(pair).begin());
+  }
+}
+
+TEST_CASE("neat 2002: with compatibility_mutation_num a shared weight counts as 0") {
+  NeatParameters p;
+  p.recurrent_prob = 0.0;
+  p.new_link_weight_shared = true;
+  p.compatibility_mutation_num = true;
+  InnovationDatabase db(5);
+  std::map<std::pair<int, int>, int> seen;
+  for (const LinkGene& l : one_generation_of_links(p, db)) {
+    const bool repeat = seen[{l.from, l.to}]++ > 0;
+    REQUIRE(l.mutation_num.has_value() == repeat);
+    if (repeat) REQUIRE(*l.mutation_num == 0.0);
+  }
+}
+
+TEST_CASE(
+    "neat 2002: compatibility_mutation_num compares the weights of the last weight mutation") {
+  NeatParameters p;
+  p.excess_coeff = p.disjoint_coeff = 0.0;
+  p.weight_diff_coeff = 1.0;
+  p.bias_diff_coeff = 0.0;
+  const Genome a = one_link(1.0, "0");
+  const Genome b = one_link(3.0, "0");
+  const Genome c = one_link(3.0, nullptr);
+  REQUIRE(a.distance(b, p) == 2.0);
+  p.compatibility_mutation_num = true;
+  REQUIRE(a.distance(b, p) == 0.0);
+  REQUIRE(a.distance(c, p) == 3.0);  // c compares its weight, a its mutation_num 0
+  Genome mutated = b;
+  Rng rng(4);
+  mutated.mutate_weights(p, rng);
+  REQUIRE_FALSE(mutated.links()[0].mutation_num);
+  REQUIRE(a.distance(mutated, p) == std::fabs(mutated.links()[0].weight));
+}
+
+TEST_CASE("neat 2002: compatibility_mutation_num marks add-neuron's two links") {
+  for (bool on : {false, true}) {
+    NeatParameters p;
+    p.compatibility_mutation_num = on;
+    p.split_bias_links = true;
+    InnovationDatabase db(3);
+    Rng rng(3);
+    Genome g = Genome::minimal(2, 1, p, db, rng);
+    REQUIRE(g.mutate_add_neuron(p, db, rng));
+    int marked = 0;
+    for (const LinkGene& l : g.links()) {
+      if (l.mutation_num) {
+        REQUIRE(*l.mutation_num == 0.0);
+        ++marked;
+      }
+    }
+    REQUIRE(marked == (on ? 2 : 0));
+  }
+}
+
+TEST_CASE("neat 2002: mutation_num survives JSON and crossover, and is absent by default") {
+  const Genome a = one_link(1.5, "0.25");
+  REQUIRE(Genome::from_json(a.to_json()) == a);
+  REQUIRE(a.to_json()["links"][0]["mutation_num"] == 0.25);
+  REQUIRE_FALSE(one_link(1.5, nullptr).to_json()["links"][0].contains("mutation_num"));
+  REQUIRE_THROWS_AS(one_link(1.5, "\"x\""), morphodev::InputError);
+  NeatParameters p;
+  Rng rng(1);
+  const Genome b = one_link(2.5, nullptr);
+  const Genome average = Genome::crossover(a, 1.0, b, 0.5, false, p, rng);
+  REQUIRE(average.links()[0].weight == 2.0);
+  REQUIRE(*average.links()[0].mutation_num == 0.5 * (0.25 + 2.5));
+}
+
+TEST_CASE("neat 2002: a run with shared link weights and mutation_num resumes bit-identically") {
+  NeatParameters p = many_species(0);
+  p.mutation_scheme = MutationScheme::neat;  // a structural child keeps its marks
+  p.new_link_weight_shared = true;
+  p.compatibility_mutation_num = true;
+  p.innovations_forever = false;
+  Population pop(p, 3, 1, 9);
+  auto evaluate = [](Population& q) {
+    for (std::size_t i = 0; i < q.genomes().size(); ++i) {
+      q.set_fitness(i, 1.0 + 0.01 * static_cast<double>(q.genomes()[i].num_links()));
+    }
+  };
+  bool marked = false;
+  for (int generation = 0; generation < 4; ++generation) {
+    evaluate(pop);
+    pop.epoch();
+  }
+  Population copy = Population::restore(nlohmann::json::parse(pop.checkpoint().dump()));
+  for (int generation = 0; generation < 4; ++generation) {
+    evaluate(pop);
+    evaluate(copy);
+    pop.epoch();
+    copy.epoch();
+    for (const Genome& g : pop.genomes()) {
+      for (const LinkGene& l : g.links()) marked = marked || l.mutation_num.has_value();
+    }
+  }
+  REQUIRE(marked);
+  REQUIRE(copy.checkpoint() == pop.checkpoint());
+}

@@ -20,10 +20,10 @@ Genome chain(bool self_loop) {
   g.add_neuron({1, NeuronType::bias, 0.0, Activation::linear, 1.0});
   g.add_neuron({2, NeuronType::output, -0.25, Activation::unsigned_sigmoid, 1.0});
   g.add_neuron({3, NeuronType::hidden, 0.5, Activation::unsigned_sigmoid, 1.0});
-  g.add_link({0, 0, 3, 2.0, true, false});
-  g.add_link({1, 3, 2, -1.5, true, false});
-  g.add_link({2, 1, 2, 0.75, true, false});
-  if (self_loop) g.add_link({3, 3, 3, 0.5, true, true});
+  g.add_link({0, 0, 3, 2.0, true, false, {}});
+  g.add_link({1, 3, 2, -1.5, true, false, {}});
+  g.add_link({2, 1, 2, 0.75, true, false, {}});
+  if (self_loop) g.add_link({3, 3, 3, 0.5, true, true, {}});
   return g;
 }
 
@@ -103,7 +103,7 @@ TEST_CASE("network: activation functions") {
     Genome g;
     g.add_neuron({0, NeuronType::bias, 0.0, Activation::linear, 1.0});
     g.add_neuron({1, NeuronType::output, 0.0, f, 2.0});
-    g.add_link({0, 0, 1, 0.5, true, false});
+    g.add_link({0, 0, 1, 0.5, true, false, {}});
     Network n(g);
     const double in[1] = {1.0};
     n.set_inputs(in, 1);

@@ -32,9 +32,15 @@ Genome Genome::crossover(const Genome& a, double fitness_a, const Genome& b, dou
     if (j < other.links_.size() && other.links_[j].innovation == l.innovation) {
       const LinkGene& m = other.links_[j];
       if (multipoint) {
-        if (rng.chance(0.5)) gene.weight = m.weight;
+        if (rng.chance(0.5)) {
+          gene.weight = m.weight;
+          gene.mutation_num = m.mutation_num;
+        }
       } else {
         gene.weight = 0.5 * (l.weight + m.weight);
+        if (l.mutation_num || m.mutation_num) {
+          gene.mutation_num = 0.5 * (l.compared_weight() + m.compared_weight());
+        }
       }
       gene.enabled = true;
       if (!l.enabled || !m.enabled) gene.enabled = !rng.chance(p.disabled_gene_inherit_prob);
@@ -54,7 +60,9 @@ double Genome::distance(const Genome& other, const NeatParameters& p) const {
   std::size_t i = 0, j = 0;
   while (i < la.size() || j < lb.size()) {
     if (i < la.size() && j < lb.size() && la[i].innovation == lb[j].innovation) {
-      weight_diff += std::fabs(la[i].weight - lb[j].weight);
+      weight_diff += p.compatibility_mutation_num
+                         ? std::fabs(la[i].compared_weight() - lb[j].compared_weight())
+                         : std::fabs(la[i].weight - lb[j].weight);
       ++matching;
       ++i;
       ++j;

@@ -84,12 +84,11 @@ nlohmann::json Genome::to_json() const {
   }
   nlohmann::json links = nlohmann::json::array();
   for (const LinkGene& l : links_) {
-    links.push_back({{"innovation", l.innovation},
-                     {"from", l.from},
-                     {"to", l.to},
-                     {"weight", l.weight},
-                     {"enabled", l.enabled},
-                     {"recurrent", l.recurrent}});
+    nlohmann::json j = {
+        {"innovation", l.innovation}, {"from", l.from},       {"to", l.to},
+        {"weight", l.weight},         {"enabled", l.enabled}, {"recurrent", l.recurrent}};
+    if (l.mutation_num) j["mutation_num"] = *l.mutation_num;
+    links.push_back(std::move(j));
   }
   return {{"format", "morphodev-genome"}, {"version", 1}, {"neurons", neurons}, {"links", links}};
 }
@@ -149,7 +148,8 @@ Genome Genome::from_json(const nlohmann::json& j, const std::string& file,
   const auto& links = j["links"];
   for (std::size_t i = 0; i < links.size(); ++i) {
     const std::string where = pointer + "/links/" + std::to_string(i);
-    Fields f(links[i], file, where, {"innovation", "from", "to", "weight", "enabled", "recurrent"});
+    Fields f(links[i], file, where,
+             {"innovation", "from", "to", "weight", "enabled", "recurrent", "mutation_num"});
     LinkGene l;
     l.innovation = f.integer("innovation");
     l.from = f.integer("from");
@@ -160,6 +160,7 @@ Genome Genome::from_json(const nlohmann::json& j, const std::string& file,
     l.weight = f.number("weight", 0.0);
     l.enabled = f.boolean("enabled", true);
     l.recurrent = f.boolean("recurrent", false);
+    if (f.get("mutation_num", false)) l.mutation_num = f.number("mutation_num", 0.0);
     if (!g.links_.empty() && g.links_.back().innovation >= l.innovation) {
       throw InputError(file, where + "/innovation",
                        "expected innovations in strictly increasing order");

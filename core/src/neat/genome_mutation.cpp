@@ -57,9 +57,17 @@ bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innova
     l.from = from;
     l.to = to;
     l.innovation = innovations.link_innovation(from, to);
-    const double range =
-        p.new_link_weight_range > 0.0 ? p.new_link_weight_range : p.weight_replacement_max_power;
-    l.weight = clamp(rng.uniform(-range, range), -p.max_weight, p.max_weight);
+    const std::optional<double> shared =
+        p.new_link_weight_shared ? innovations.generation_link_weight(from, to) : std::nullopt;
+    if (shared) {
+      l.weight = *shared;
+      if (p.compatibility_mutation_num) l.mutation_num = 0.0;
+    } else {
+      const double range =
+          p.new_link_weight_range > 0.0 ? p.new_link_weight_range : p.weight_replacement_max_power;
+      l.weight = clamp(rng.uniform(-range, range), -p.max_weight, p.max_weight);
+      if (p.new_link_weight_shared) innovations.record_generation_link_weight(from, to, l.weight);
+    }
     l.recurrent = cycle;
     add_link(l);
     return true;
@@ -114,6 +122,7 @@ bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& inno
     in.to = id;
     in.innovation = innovations.link_innovation(in.from, in.to);
     in.weight = 1.0;
+    if (p.compatibility_mutation_num) in.mutation_num = 0.0;
     add_link(in);
     LinkGene out;
     out.from = id;
@@ -121,6 +130,7 @@ bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& inno
     out.innovation = innovations.link_innovation(out.from, out.to);
     out.weight = old.weight;
     out.recurrent = old.recurrent;
+    if (p.compatibility_mutation_num) out.mutation_num = 0.0;
     add_link(out);
     return true;
   }
@@ -198,6 +208,7 @@ void Genome::add_hidden_layer(int count, const NeatParameters& p, InnovationData
 
 bool Genome::mutate_weights(const NeatParameters& p, Rng& rng) {
   if (links_.empty()) return false;
+  for (LinkGene& l : links_) l.mutation_num.reset();  // as Stanley's code: mutation_num = weight
   const bool severe = rng.chance(p.mutate_weights_severe_prob);
   if (p.weight_mutation_neat_code) {
     mutate_weights_neat_code(p, severe, rng);

@@ -23,6 +23,16 @@ int InnovationDatabase::split_neuron(int from, int to, const std::function<bool(
   return next_neuron_id_++;
 }
 
+std::optional<double> InnovationDatabase::generation_link_weight(int from, int to) const {
+  auto it = link_weights_.find(std::make_pair(from, to));
+  if (it == link_weights_.end()) return std::nullopt;
+  return it->second;
+}
+
+void InnovationDatabase::record_generation_link_weight(int from, int to, double weight) {
+  link_weights_.emplace(std::make_pair(from, to), weight);
+}
+
 void InnovationDatabase::clear() {
   links_.clear();
   splits_.clear();

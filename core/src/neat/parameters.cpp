@@ -87,6 +87,7 @@ void for_each_field(P& p, V&& v) {
   v("excess_coeff", p.excess_coeff, 0.0, kInf);
   v("disjoint_coeff", p.disjoint_coeff, 0.0, kInf);
   v("weight_diff_coeff", p.weight_diff_coeff, 0.0, kInf);
+  v("compatibility_mutation_num", p.compatibility_mutation_num);
   v("bias_diff_coeff", p.bias_diff_coeff, 0.0, kInf);
   v("normalize_genome_size", p.normalize_genome_size);
   v("young_age_threshold", p.young_age_threshold, 0, 1000000);
@@ -144,6 +145,7 @@ void for_each_field(P& p, V&& v) {
   v("weight_mutation_max_power", p.weight_mutation_max_power, 0.0, kInf);
   v("weight_replacement_max_power", p.weight_replacement_max_power, 0.0, kInf);
   v("new_link_weight_range", p.new_link_weight_range, 0.0, kInf);
+  v("new_link_weight_shared", p.new_link_weight_shared);
   v("output_links_recurrent", p.output_links_recurrent);
   v("max_weight", p.max_weight, 0.0, kInf);
   v("init_weight_range", p.init_weight_range, 0.0, kInf);

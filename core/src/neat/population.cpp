@@ -325,6 +325,7 @@ GenerationStats Population::epoch() {
   }
 
   // Reproduction, species by species, in id order.
+  innovations_.start_generation();
   if (!p.innovations_forever) innovations_.clear();
   std::vector<Genome> next;
   next.reserve(genomes_.size());

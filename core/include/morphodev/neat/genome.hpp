@@ -5,6 +5,7 @@
 /// function each) and link genes (innovation number, endpoints, weight, enabled, recurrent),
 /// with the mutation, crossover and compatibility-distance operators.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,10 +58,15 @@ struct LinkGene {
   bool enabled = true;
   /// The link closed a cycle (or is a self-loop) when it was created.
   bool recurrent = false;
+  /// With compatibility_mutation_num: the weight the compatibility distance compares when it is
+  /// not the current one (a link made after its genome's last weight mutation); unset otherwise.
+  std::optional<double> mutation_num;
+  /// The weight the compatibility distance compares under compatibility_mutation_num.
+  double compared_weight() const { return mutation_num.value_or(weight); }
   /// Field-wise equality (exact doubles).
   bool operator==(const LinkGene& o) const {
     return innovation == o.innovation && from == o.from && to == o.to && weight == o.weight &&
-           enabled == o.enabled && recurrent == o.recurrent;
+           enabled == o.enabled && recurrent == o.recurrent && mutation_num == o.mutation_num;
   }
 };
 

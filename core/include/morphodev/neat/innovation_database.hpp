@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,13 @@ class InnovationDatabase {
   int split_neuron(int from, int to, const std::function<bool(int)>& taken);
   /// Forgets the recorded innovations but keeps counting (for innovations_forever = false).
   void clear();
+  /// The weight the first link from -> to added in this generation drew, if one was.
+  std::optional<double> generation_link_weight(int from, int to) const;
+  /// Records the weight of a link from -> to added in this generation (the first one counts).
+  void record_generation_link_weight(int from, int to, double weight);
+  /// Forgets the generation's link weights. They are not part of checkpoints or equality:
+  /// reproduction starts with this call, and a checkpoint is written between generations.
+  void start_generation() { link_weights_.clear(); }
   /// The next new innovation number.
   int next_innovation() const { return next_innovation_; }
   /// The next new hidden neuron id.
@@ -49,6 +57,7 @@ class InnovationDatabase {
   int next_neuron_id_ = 0;
   std::map<std::pair<int, int>, int> links_;
   std::map<std::pair<int, int>, std::vector<int>> splits_;
+  std::map<std::pair<int, int>, double> link_weights_;
 };
 
 }  // namespace morphodev::neat

@@ -122,6 +122,10 @@ struct NeatParameters {
   double disjoint_coeff = 1.0;
   /// Weight of the mean absolute weight difference of matching links.
   double weight_diff_coeff = 2.0;
+  /// The weight term compares each link's weight as its genome's last weight mutation left it,
+  /// 0 for a link made since by add-neuron or given a shared weight (Stanley's NEAT code 1.2.1:
+  /// the gene's mutation_num), instead of its current weight.
+  bool compatibility_mutation_num = false;
   /// Weight of the mean absolute bias difference of matching neurons.
   double bias_diff_coeff = 2.0;
   /// Divide excess and disjoint counts by the larger genome's number of link genes (MultiNEAT's
@@ -270,6 +274,9 @@ struct NeatParameters {
   /// A link added by mutation draws its weight uniformly in [-r, r] with r = this (Stanley's
   /// NEAT code: 1); 0: r = weight_replacement_max_power.
   double new_link_weight_range = 0.0;
+  /// A link that several genomes add in one generation gets the weight the first of them drew
+  /// (Stanley's NEAT code 1.2.1 keeps the weight in the generation's innovation record).
+  bool new_link_weight_shared = false;
   /// Add-link counts a link into or out of an output as recurrent (Stanley's NEAT code): a
   /// feed-forward new link never touches an output, the recurrent_prob branch may.
   bool output_links_recurrent = false;
