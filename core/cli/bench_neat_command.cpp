@@ -1,6 +1,6 @@
 /// @file
-/// `morphodev bench neat TASK [--runs N] [--seed S] [--json]`: the NEAT benchmarks of Stanley &
-/// Miikkulainen 2002 (xor, pole, pole-nv) and the core's own time per generation (epoch).
+/// `morphodev bench neat TASK [--runs N] [--seed S | --seeds A-B] [--json]`: the NEAT benchmarks of
+/// Stanley & Miikkulainen 2002 (xor, pole, pole-nv) and the core's own time per generation (epoch).
 /// Runs are independent and run in parallel; each is deterministic for its seed, so the figures
 /// (timings aside) do not depend on the number of threads.
 
@@ -31,12 +31,13 @@ struct BenchNeatOptions {
   std::string task;
   int runs = 0;  // 0: the task's default
   std::uint64_t seed = 1;
+  std::string seeds;        // "A-B": --runs runs of each seed A..B, pooled; empty: --seed alone
   int max_generations = 0;  // 0: the task's default
   int threads = 0;          // 0: all cores
   bool json = false;
   std::string profile = "tuned";
-  std::string ablate;       // empty: none
-  std::string neat_json;    // parameters set over the profile
+  std::string ablate;         // empty: none
+  std::string neat_json;      // parameters set over the profile
   std::string champion_test;  // empty: the profile's (tuned: best, neat2002: species)
   std::string pole_setup;     // empty: the profile's (tuned: gruau, neat2002: neat-code)
 };
@@ -57,11 +58,38 @@ struct Summary {
   double generalisation = 0;  // mean score of the solutions (pole-nv)
 };
 
-Summary summarise(const std::vector<nb::RunResult>& results) {
+/// The base seeds of --seed S (S) or --seeds A-B (A..B). @throws InputError on a bad range.
+std::vector<std::uint64_t> base_seeds(const BenchNeatOptions& o) {
+  if (o.seeds.empty()) return {o.seed};
+  const auto dash = o.seeds.find('-');
+  std::uint64_t first = 0, last = 0;
+  auto number = [](const std::string& text, std::uint64_t& value) {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+        text.size() > 9) {
+      return false;
+    }
+    value = std::stoull(text);
+    return true;
+  };
+  if (dash == std::string::npos || !number(o.seeds.substr(0, dash), first) ||
+      !number(o.seeds.substr(dash + 1), last) || last < first || last - first >= 1000) {
+    throw InputError("--seeds", "",
+                     "expected A-B, two seeds A <= B with at most 1000 seeds, e.g. 1-20; got \"" +
+                         o.seeds + "\"");
+  }
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t s = first; s <= last; ++s) out.push_back(s);
+  return out;
+}
+
+Summary summarise(const std::vector<nb::RunResult>& results, std::size_t begin = 0,
+                  std::size_t end = static_cast<std::size_t>(-1)) {
+  end = std::min(end, results.size());
   Summary s;
-  s.runs = static_cast<int>(results.size());
+  s.runs = static_cast<int>(end - begin);
   std::vector<double> evals;
-  for (const auto& r : results) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const nb::RunResult& r = results[i];
     if (!r.solved) continue;
     ++s.solved;
     evals.push_back(static_cast<double>(r.evaluations));
@@ -137,14 +165,23 @@ int run_task(const BenchNeatOptions& o) {
   const std::string pole_setup =
       !o.pole_setup.empty() ? o.pole_setup : (o.profile == "tuned" ? "gruau" : "neat-code");
   const nb::PoleSetup setup = pole_setup == "gruau" ? nb::gruau_setup() : nb::neat_code_setup();
-  std::vector<nb::RunResult> results(static_cast<std::size_t>(runs));
-  tbb::parallel_for(0, runs, [&](int r) {
-    const std::uint64_t seed = nb::run_seed(o.seed, r);
-    results[static_cast<std::size_t>(r)] =
+  const std::vector<std::uint64_t> seeds = base_seeds(o);
+  const bool pooled = !o.seeds.empty();
+  const int total = runs * static_cast<int>(seeds.size());
+  std::vector<nb::RunResult> results(static_cast<std::size_t>(total));
+  tbb::parallel_for(0, total, [&](int i) {
+    const std::uint64_t seed = nb::run_seed(seeds[static_cast<std::size_t>(i / runs)], i % runs);
+    results[static_cast<std::size_t>(i)] =
         is_xor ? nb::run_xor(p, seed, max_generations)
                : nb::run_pole(p, seed, max_generations, velocities, champion, setup);
   });
   const Summary s = summarise(results);
+  const double se = s.solved > 0 ? s.sd / std::sqrt(static_cast<double>(s.solved)) : 0.0;
+  std::vector<Summary> per_seed;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const std::size_t n = static_cast<std::size_t>(runs);
+    per_seed.push_back(summarise(results, k * n, (k + 1) * n));
+  }
   if (o.json) {
     nlohmann::json per_run = nlohmann::json::array();
     for (const auto& r : results) {
@@ -161,8 +198,8 @@ int run_task(const BenchNeatOptions& o) {
       per_run.push_back(run);
     }
     nlohmann::json out = {{"task", o.task},
-                          {"runs", runs},
-                          {"seed", o.seed},
+                          {"runs", total},
+                          {"seed", seeds.front()},
                           {"max_generations", max_generations},
                           {"solved", s.solved},
                           {"failures", runs - s.solved},
@@ -181,24 +218,45 @@ int run_task(const BenchNeatOptions& o) {
                           {"pole_setup", is_xor ? "" : pole_setup},
                           {"parameters", p.to_json()},
                           {"per_run", per_run}};
+    if (pooled) {
+      nlohmann::json by_seed = nlohmann::json::array();
+      for (std::size_t k = 0; k < seeds.size(); ++k) {
+        by_seed.push_back({{"seed", seeds[k]},
+                           {"runs", per_seed[k].runs},
+                           {"solved", per_seed[k].solved},
+                           {"evaluations_mean", per_seed[k].mean},
+                           {"evaluations_median", per_seed[k].median}});
+        for (int r = 0; r < runs; ++r) {
+          out["per_run"][k * static_cast<std::size_t>(runs) + r]["base_seed"] = seeds[k];
+        }
+      }
+      out["seeds"] = seeds;
+      out["runs_per_seed"] = runs;
+      out["evaluations_se"] = se;
+      out["per_seed"] = by_seed;
+    }
     std::cout << out.dump(2) << '\n';
     return 0;
   }
+  const std::string seed_text = pooled
+                                    ? std::to_string(runs) + " of each seed " + o.seeds + " pooled"
+                                    : "seed " + std::to_string(o.seed);
   std::printf(
-      "NEAT benchmark %s: %d runs, seed %llu, profile %s%s%s, population %d, at most %d "
+      "NEAT benchmark %s: %d runs, %s, profile %s%s%s, population %d, at most %d "
       "generations%s%s%s%s\n",
-      o.task.c_str(), runs, static_cast<unsigned long long>(o.seed), o.profile.c_str(),
+      o.task.c_str(), total, seed_text.c_str(), o.profile.c_str(),
       o.ablate.empty() ? "" : ", without ", o.ablate.c_str(), p.population_size, max_generations,
       o.task == "pole-nv" ? ", champion test " : "",
       o.task == "pole-nv" ? champion_test.c_str() : "", is_xor ? "" : ", pole setup ",
       is_xor ? "" : pole_setup.c_str());
   row("", "morphodev", "Stanley 2002");
-  row("solved runs", std::to_string(s.solved) + "/" + std::to_string(runs),
+  row("solved runs", std::to_string(s.solved) + "/" + std::to_string(total),
       is_xor ? "100/100" : "-");
-  row("failures", std::to_string(runs - s.solved), paper.failures);
+  row("failures", std::to_string(total - s.solved), paper.failures);
   row("evaluations to solve, mean", fixed(s.mean, 0),
       paper.evaluations > 0 ? fixed(paper.evaluations, 0) : "-");
   row("evaluations to solve, SD", fixed(s.sd, 0), "-");
+  if (pooled) row("evaluations to solve, SE of mean", fixed(se, 0), "-");
   row("evaluations to solve, median", fixed(s.median, 0), "-");
   row("evaluations to solve, worst", fixed(s.worst, 0), "-");
   row("generations, mean", fixed(s.generations, 2), "-");
@@ -209,6 +267,14 @@ int run_task(const BenchNeatOptions& o) {
   }
   std::printf("  (means over solved runs; evaluations counted in evaluation order%s)\n",
               o.task == "pole-nv" ? ", whole generations" : "");
+  if (pooled) {
+    std::printf("  per seed: %-8s %10s %12s %12s\n", "seed", "solved", "mean", "median");
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      std::printf("            %-8llu %10s %12s %12s\n", static_cast<unsigned long long>(seeds[k]),
+                  (std::to_string(per_seed[k].solved) + "/" + std::to_string(runs)).c_str(),
+                  fixed(per_seed[k].mean, 0).c_str(), fixed(per_seed[k].median, 0).c_str());
+    }
+  }
   return 0;
 }
 
@@ -253,6 +319,10 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed,
                   "seed of the runs; run k uses derive_seed(seed, k) (morphodev/neat/seeds.hpp)");
+  cmd->add_option("--seeds", options->seeds,
+                  "A-B: --runs runs of each seed A..B (each as with --seed), pooled; prints the "
+                  "standard error of the pooled mean and each seed's figures")
+      ->excludes("--seed");
   cmd->add_option("--max-generations", options->max_generations,
                   "generation limit per run (default xor 100, pole 200, pole-nv 150; epoch: "
                   "generations timed, default 100)")
