@@ -122,18 +122,15 @@ TEST_CASE("neat 2002: only species given champion_min_offspring offspring keep t
 
 namespace {
 
-/// Links that add-link adds over 200 seeds to a 3-input, 2-output genome with one hidden
-/// neuron (feed-forward pairs still free: output -> output only), recurrent links off.
-std::vector<LinkGene> added_links(bool output_links_recurrent, double new_link_weight_range) {
-  NeatParameters p;
-  p.recurrent_prob = 0.0;
-  p.output_links_recurrent = output_links_recurrent;
-  p.weight_replacement_max_power = 4.0;
-  p.max_weight = 8.0;
-  p.new_link_weight_range = new_link_weight_range;
+/// The links add-link adds to 200 genomes (seeds first..first+199) of 3 inputs, 2 outputs and
+/// one hidden neuron (feed-forward pairs still free: output -> output only): each with its own
+/// database, or all with `shared`.
+std::vector<LinkGene> links_added(const NeatParameters& p, InnovationDatabase* shared,
+                                  std::uint64_t first = 1) {
   std::vector<LinkGene> added;
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    InnovationDatabase db(5);
+  for (std::uint64_t seed = first; seed < first + 200; ++seed) {
+    InnovationDatabase own(5);
+    InnovationDatabase& db = shared ? *shared : own;
     Rng rng(seed);
     Genome g = Genome::minimal(3, 2, p, db, rng);
     g.add_hidden_layer(1, p, db, rng);
@@ -142,6 +139,17 @@ std::vector<LinkGene> added_links(bool output_links_recurrent, double new_link_w
     if (g.links().size() > before) added.push_back(g.links().back());
   }
   return added;
+}
+
+/// links_added with recurrent links off, one database per genome.
+std::vector<LinkGene> added_links(bool output_links_recurrent, double new_link_weight_range) {
+  NeatParameters p;
+  p.recurrent_prob = 0.0;
+  p.output_links_recurrent = output_links_recurrent;
+  p.weight_replacement_max_power = 4.0;
+  p.max_weight = 8.0;
+  p.new_link_weight_range = new_link_weight_range;
+  return links_added(p, nullptr);
 }
 
 }  // namespace
@@ -356,16 +364,7 @@ namespace {
 /// database.
 std::vector<LinkGene> one_generation_of_links(const NeatParameters& p, InnovationDatabase& db,
                                               std::uint64_t first = 1) {
-  std::vector<LinkGene> added;
-  for (std::uint64_t seed = first; seed < first + 200; ++seed) {
-    Rng rng(seed);
-    Genome g = Genome::minimal(3, 2, p, db, rng);
-    g.add_hidden_layer(1, p, db, rng);
-    const std::size_t before = g.links().size();
-    g.mutate_add_link(p, db, rng);
-    if (g.links().size() > before) added.push_back(g.links().back());
-  }
-  return added;
+  return links_added(p, &db, first);
 }
 
 /// The weights each (from, to) pair got, pair by pair.
