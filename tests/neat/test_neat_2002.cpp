@@ -184,6 +184,7 @@ TEST_CASE("neat 2002: initial topologies hidden_layer and random") {
   const Population random(p, 3, 2, 1);
   std::set<int> sizes;
   for (const Genome& g : random.genomes()) {
+    REQUIRE(g.num_hidden() >= 1);
     REQUIRE(g.num_hidden() <= 4);
     REQUIRE_NOTHROW(g.check());
     sizes.insert(g.num_hidden());
@@ -203,7 +204,9 @@ TEST_CASE("neat 2002: the profile and the ablations") {
   REQUIRE(large.mutate_add_link_prob == 0.3);
   REQUIRE_NOTHROW(small.validate());
   REQUIRE(bench::ablate(small, "mating").crossover_rate == 0.0);
-  REQUIRE(bench::ablate(small, "speciation").compat_threshold > 1e100);
+  const NeatParameters one_species = bench::ablate(small, "speciation");
+  REQUIRE(one_species.compat_threshold > 1e100);
+  REQUIRE(one_species.initial_topology == InitialTopology::random);  // NEAT 2002, 5.5
   const NeatParameters fixed = bench::ablate(small, "growth");
   REQUIRE(fixed.mutate_add_neuron_prob == 0.0);
   REQUIRE(fixed.mutate_add_link_prob == 0.0);

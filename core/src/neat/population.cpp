@@ -39,7 +39,7 @@ Population::Population(const NeatParameters& parameters, int num_inputs, int num
     if (parameters.initial_topology == InitialTopology::hidden_layer) {
       g.add_hidden_layer(hidden, parameters_, innovations_, rng_);
     } else if (parameters.initial_topology == InitialTopology::random && hidden > 0) {
-      const int n = static_cast<int>(rng_.below(static_cast<std::size_t>(hidden) + 1));
+      const int n = 1 + static_cast<int>(rng_.below(static_cast<std::size_t>(hidden)));
       for (int k = 0; k < n; ++k) g.mutate_add_neuron(parameters_, innovations_, rng_);
       for (int k = 0; k < n; ++k) g.mutate_add_link(parameters_, innovations_, rng_);
     }

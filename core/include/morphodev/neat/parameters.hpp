@@ -58,8 +58,9 @@ enum class InitialTopology {
   /// Also initial_hidden_neurons hidden neurons, each linked from every input and to every
   /// output (a fixed topology when the structural mutations are off).
   hidden_layer,
-  /// Minimal plus, per genome, a random number in [0, initial_hidden_neurons] of add-neuron and
-  /// as many add-link mutations.
+  /// Minimal plus, per genome, a random number in [1, initial_hidden_neurons] of add-neuron and
+  /// as many add-link mutations (NEAT 2002: "between 1 and 10 hidden neurons with random
+  /// connectivity").
   random,
 };
 

@@ -167,6 +167,9 @@ NeatParameters ablate(NeatParameters p, const std::string& component) {
   } else if (component == "speciation") {
     p.dynamic_compatibility = false;
     p.compat_threshold = 1e300;  // one species
+    // NEAT 2002, 5.5: started from random topologies, or no structure would survive.
+    p.initial_topology = InitialTopology::random;
+    p.initial_hidden_neurons = 10;
   } else if (component == "growth") {
     p.initial_topology = InitialTopology::hidden_layer;
     p.initial_hidden_neurons = 10;
