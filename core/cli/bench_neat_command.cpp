@@ -334,8 +334,9 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
                   "(the 2002 paper's settings, one profile for every task)")
       ->check(CLI::IsMember({"neat2002", "tuned"}));
   cmd->add_option("--ablate", options->ablate,
-                  "leave out one component, as the paper's ablations: mating, speciation, growth "
-                  "(fixed topology) or initial-topology (random initial topologies)")
+                  "leave out one component, as the paper's ablations: mating, speciation (one "
+                  "species, from random initial topologies), growth (fixed topology) or "
+                  "initial-topology (random initial topologies)")
       ->check(CLI::IsMember({"mating", "speciation", "growth", "initial-topology"}));
   cmd->add_option("--champion-test", options->champion_test,
                   "pole-nv: the genome tested each generation: best (the generation's best; "
