@@ -514,3 +514,29 @@ TEST_CASE("neat 2002: a run with shared link weights and mutation_num resumes bi
   REQUIRE(marked);
   REQUIRE(copy.checkpoint() == pop.checkpoint());
 }
+
+TEST_CASE("neat 2002: offspring counts carry the fractions as Stanley's code does") {
+  // Four species expecting 0.75 each of 3: the carry passes 1 at the second and third; the
+  // fourth leaves it at exactly 1, so the total is 2 and the last of the largest gets one more.
+  REQUIRE(carried_offspring_counts({{0.75}, {0.75}, {0.75}, {0.75}}, 3) ==
+          std::vector<int>{0, 1, 2, 0});
+  // Whole parts stay with their species, an empty species gets nothing, and the carry (0.5 +
+  // 0.25 + 0.25, never above 1) leaves one offspring short: it goes to the first species, with 2.
+  REQUIRE(carried_offspring_counts({{2.5, 0.25}, {}, {1.25}}, 4) == std::vector<int>{3, 0, 1});
+  // Short by more than one: every offspring to the species expecting the most.
+  REQUIRE(carried_offspring_counts({{0.5}, {1.0}}, 4) == std::vector<int>{0, 4});
+}
+
+TEST_CASE("neat 2002: offspring_fraction_carry keeps the population size") {
+  NeatParameters p = many_species(0);
+  p.offspring_fraction_carry = true;
+  Population pop(p, 3, 1, 4);
+  for (int generation = 0; generation < 5; ++generation) {
+    for (std::size_t i = 0; i < pop.genomes().size(); ++i) {
+      pop.set_fitness(i, 1.0 + static_cast<double>((i * 7) % 11));
+    }
+    pop.epoch();
+    REQUIRE(pop.genomes().size() == 60);
+    REQUIRE(pop.species_count() > 3);
+  }
+}

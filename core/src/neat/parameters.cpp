@@ -94,6 +94,7 @@ void for_each_field(P& p, V&& v) {
   v("young_age_fitness_boost", p.young_age_fitness_boost, 0.0, kInf);
   v("species_dropoff_age", p.species_dropoff_age, 0, 1000000);
   v("stagnant_species", p.stagnant_species);
+  v("offspring_fraction_carry", p.offspring_fraction_carry);
   v("stagnation_delta", p.stagnation_delta, 0.0, kInf);
   v("stagnation_penalty", p.stagnation_penalty, 0.0, 1.0);
   v("stagnation_spares_best", p.stagnation_spares_best);

@@ -89,6 +89,47 @@ void Population::speciate() {
                  species_.end());
 }
 
+std::vector<int> carried_offspring_counts(const std::vector<std::vector<double>>& expected,
+                                          int size) {
+  // Stanley's NEAT code: Species::count_offspring and the correction in Population::epoch.
+  std::vector<int> counts(expected.size(), 0);
+  double carry = 0.0;
+  int assigned = 0;
+  std::size_t best = expected.size();
+  for (std::size_t s = 0; s < expected.size(); ++s) {
+    for (double e : expected[s]) {
+      const double whole = std::floor(e);
+      counts[s] += static_cast<int>(whole);
+      carry += e - whole;
+      if (carry > 1.0) {
+        const double extra = std::floor(carry);
+        counts[s] += static_cast<int>(extra);
+        carry -= extra;
+      }
+    }
+    assigned += counts[s];
+  }
+  for (std::size_t s = 0; s < expected.size(); ++s) {
+    if (!expected[s].empty() && (best == expected.size() || counts[s] >= counts[best])) best = s;
+  }
+  if (best == expected.size()) return counts;
+  if (assigned < size) {
+    ++counts[best];
+    if (++assigned < size) {  // the code's "population died" case: all to the best
+      std::fill(counts.begin(), counts.end(), 0);
+      counts[best] = size;
+      assigned = size;
+    }
+  }
+  for (std::size_t s = 0; assigned > size; s = (s + 1) % counts.size()) {  // rounding excess
+    if (counts[s] > 0) {
+      --counts[s];
+      --assigned;
+    }
+  }
+  return counts;
+}
+
 std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
                                              const std::vector<bool>& stagnant) const {
   // Explicit fitness sharing: each individual counts fitness / species size (with the age
@@ -103,29 +144,46 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
   const double shift = !floor && lowest < 0.0 ? -lowest : 0.0;
   auto value = [&](double f) { return floor ? (f <= 0.0 ? 1e-4 : f) : f + shift; };
   std::vector<double> share(species_.size(), 0.0);
+  std::vector<double> modifier(species_.size(), 1.0);
   double total = 0.0;
   for (std::size_t s = 0; s < species_.size(); ++s) {
     if (!eligible[s]) continue;
     const Species& sp = species_[s];
-    double modifier = 1.0;
-    if (sp.age < parameters_.young_age_threshold) modifier *= parameters_.young_age_fitness_boost;
-    if (sp.age > parameters_.old_age_threshold) modifier *= parameters_.old_age_penalty;
-    if (stagnant[s]) modifier *= parameters_.stagnation_penalty;
+    if (sp.age < parameters_.young_age_threshold) {
+      modifier[s] *= parameters_.young_age_fitness_boost;
+    }
+    if (sp.age > parameters_.old_age_threshold) modifier[s] *= parameters_.old_age_penalty;
+    if (stagnant[s]) modifier[s] *= parameters_.stagnation_penalty;
     double sum = 0.0;
-    for (std::size_t m : sp.members) sum += value(fitness_[m]) * modifier;
+    for (std::size_t m : sp.members) sum += value(fitness_[m]) * modifier[s];
     share[s] = sum / static_cast<double>(sp.members.size());
     total += share[s];
   }
-  if (!(total > 0.0)) {  // all shared fitness zero: offspring in proportion to species size
+  const bool sharing = total > 0.0;
+  if (!sharing) {  // all shared fitness zero: offspring in proportion to species size
     total = 0.0;
     for (std::size_t s = 0; s < species_.size(); ++s) {
       share[s] = eligible[s] ? static_cast<double>(species_[s].members.size()) : 0.0;
       total += share[s];
     }
   }
-  // Largest-remainder rounding, so the counts add up to the population size exactly.
   const int size = parameters_.population_size;
   std::vector<int> counts(species_.size(), 0);
+  if (parameters_.offspring_fraction_carry && sharing) {
+    std::vector<std::vector<double>> expected(species_.size());
+    for (std::size_t s = 0; s < species_.size(); ++s) {
+      if (!eligible[s]) continue;
+      std::vector<std::size_t> members = species_[s].members;
+      std::stable_sort(members.begin(), members.end(),
+                       [&](std::size_t a, std::size_t b) { return fitness_[a] > fitness_[b]; });
+      const double per_member = modifier[s] / static_cast<double>(members.size());
+      for (std::size_t m : members) {
+        expected[s].push_back(size * value(fitness_[m]) * per_member / total);
+      }
+    }
+    return carried_offspring_counts(expected, size);
+  }
+  // Largest-remainder rounding, so the counts add up to the population size exactly.
   std::vector<double> remainder(species_.size(), -1.0);
   int assigned = 0;
   for (std::size_t s = 0; s < species_.size(); ++s) {

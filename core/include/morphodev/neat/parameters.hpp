@@ -143,6 +143,12 @@ struct NeatParameters {
   int species_dropoff_age = 50;
   /// The fate of a stagnant species.
   StagnantSpecies stagnant_species = StagnantSpecies::penalize;
+  /// Offspring counts as Stanley's NEAT code makes them: each individual's expected offspring
+  /// (its shared fitness over the mean) floored, the fractions carried from individual to
+  /// individual (species in order, members by fitness) and added whenever the carry passes 1,
+  /// one more to the species expecting the most if the total falls short. Otherwise the
+  /// species' quotas are rounded by largest remainder.
+  bool offspring_fraction_carry = false;
   /// A species' best must exceed its previous best by more than this to count as improvement.
   double stagnation_delta = 0.0;
   /// Shared-fitness multiplier of a stagnant species (stagnant_species "penalize"; MultiNEAT:

@@ -45,6 +45,14 @@ struct GenerationStats {
   double compat_threshold = 0.0;
 };
 
+/// Offspring counts by Stanley's NEAT code (offspring_fraction_carry): expected[s] holds the
+/// expected offspring of species s's members in the order visited (empty: the species gets
+/// none). Each value is floored and its fraction carried on, the carry adding an offspring
+/// whenever it exceeds 1; if the total falls short of size, the species with the most (the
+/// last of equals) gets one more, and all of them if it is still short.
+std::vector<int> carried_offspring_counts(const std::vector<std::vector<double>>& expected,
+                                          int size);
+
 /// A population: genomes of the current generation, their species, the innovation database and
 /// the random generator. Deterministic for a given seed and sequence of fitness values.
 class Population {
