@@ -202,7 +202,7 @@ int run_task(const BenchNeatOptions& o) {
                           {"seed", seeds.front()},
                           {"max_generations", max_generations},
                           {"solved", s.solved},
-                          {"failures", runs - s.solved},
+                          {"failures", total - s.solved},
                           {"evaluations_mean", s.mean},
                           {"evaluations_sd", s.sd},
                           {"evaluations_median", s.median},

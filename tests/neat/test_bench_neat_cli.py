@@ -24,6 +24,7 @@ class PooledSeeds(unittest.TestCase):
                                              for r in a["per_run"]])
         solved = [r["evaluations"] for r in pooled["per_run"] if r["solved"]]
         self.assertEqual(pooled["solved"], len(solved))
+        self.assertEqual(pooled["failures"], 6 - len(solved))
         self.assertAlmostEqual(pooled["evaluations_mean"], sum(solved) / len(solved))
         self.assertAlmostEqual(pooled["evaluations_se"],
                                pooled["evaluations_sd"] / len(solved) ** 0.5)

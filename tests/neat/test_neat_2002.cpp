@@ -363,13 +363,6 @@ TEST_CASE("neat 2002: the species champion test moves on to species not yet test
 
 namespace {
 
-/// One generation's new links: add-link on 200 genomes (seeds first..first+199) that share one
-/// database.
-std::vector<LinkGene> one_generation_of_links(const NeatParameters& p, InnovationDatabase& db,
-                                              std::uint64_t first = 1) {
-  return links_added(p, &db, first);
-}
-
 /// The weights each (from, to) pair got, pair by pair.
 std::map<std::pair<int, int>, std::set<double>> weights_by_pair(const std::vector<LinkGene>& ls) {
   std::map<std::pair<int, int>, std::set<double>> out;
@@ -395,20 +388,20 @@ TEST_CASE("neat 2002: new_link_weight_shared gives a generation's same new link 
   p.weight_replacement_max_power = 4.0;
   p.max_weight = 8.0;
   InnovationDatabase db(5);
-  const auto drawn = weights_by_pair(one_generation_of_links(p, db));
+  const auto drawn = weights_by_pair(links_added(p, &db));
   REQUIRE(
       std::any_of(drawn.begin(), drawn.end(), [](const auto& e) { return e.second.size() > 1; }));
 
   p.new_link_weight_shared = true;
   InnovationDatabase shared_db(5);
-  const std::vector<LinkGene> first = one_generation_of_links(p, shared_db);
+  const std::vector<LinkGene> first = links_added(p, &shared_db);
   REQUIRE(first.size() > 50);
   const auto shared = weights_by_pair(first);
   for (const auto& [pair, weights] : shared) REQUIRE(weights.size() == 1);
   for (const LinkGene& l : first) REQUIRE_FALSE(l.mutation_num);  // compatibility_mutation_num off
 
   shared_db.start_generation();  // the next generation draws anew
-  const auto next = weights_by_pair(one_generation_of_links(p, shared_db, 201));
+  const auto next = weights_by_pair(links_added(p, &shared_db, 201));
   REQUIRE(next.size() == shared.size());
   for (const auto& [pair, weights] : next) {
     REQUIRE(weights.size() == 1);
@@ -423,7 +416,7 @@ TEST_CASE("neat 2002: with compatibility_mutation_num a shared weight counts as 
   p.compatibility_mutation_num = true;
   InnovationDatabase db(5);
   std::map<std::pair<int, int>, int> seen;
-  for (const LinkGene& l : one_generation_of_links(p, db)) {
+  for (const LinkGene& l : links_added(p, &db)) {
     const bool repeat = seen[{l.from, l.to}]++ > 0;
     REQUIRE(l.mutation_num.has_value() == repeat);
     if (repeat) REQUIRE(*l.mutation_num == 0.0);

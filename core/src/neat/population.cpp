@@ -168,7 +168,6 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
     }
   }
   const int size = parameters_.population_size;
-  std::vector<int> counts(species_.size(), 0);
   if (parameters_.offspring_fraction_carry && sharing) {
     std::vector<std::vector<double>> expected(species_.size());
     for (std::size_t s = 0; s < species_.size(); ++s) {
@@ -184,6 +183,7 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
     return carried_offspring_counts(expected, size);
   }
   // Largest-remainder rounding, so the counts add up to the population size exactly.
+  std::vector<int> counts(species_.size(), 0);
   std::vector<double> remainder(species_.size(), -1.0);
   int assigned = 0;
   for (std::size_t s = 0; s < species_.size(); ++s) {
