@@ -35,7 +35,7 @@ struct BenchNeatOptions {
   int max_generations = 0;  // 0: the task's default
   int threads = 0;          // 0: all cores
   bool json = false;
-  std::string profile = "tuned";
+  std::string profile = "neat2002";
   std::string ablate;         // empty: none
   std::string neat_json;      // parameters set over the profile
   std::string champion_test;  // empty: the profile's (tuned: best, neat2002: species)
@@ -330,8 +330,8 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
   cmd->add_option("--threads", options->threads, kThreadsHelp)->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", options->json, "print the figures as one JSON object");
   cmd->add_option("--profile", options->profile,
-                  "tuned (default: the per-task sets of docs/neat-benchmarks.md) or neat2002 "
-                  "(the 2002 paper's settings, one profile for every task)")
+                  "neat2002 (default: the 2002 paper's settings, one profile for every task) or "
+                  "tuned (the earlier per-task sets of docs/neat-benchmarks.md)")
       ->check(CLI::IsMember({"neat2002", "tuned"}));
   cmd->add_option("--ablate", options->ablate,
                   "leave out one component, as the paper's ablations: mating, speciation (one "

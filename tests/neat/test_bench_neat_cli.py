@@ -39,6 +39,16 @@ class PooledSeeds(unittest.TestCase):
         self.assertEqual(one, two)
 
 
+class DefaultProfile(unittest.TestCase):
+    def test_without_profile_the_2002_profile_runs(self):
+        args = ["bench", "neat", "xor", "--max-generations", "30", "--json", "--runs", "3"]
+        plain = subprocess.run([EXE, *args], capture_output=True, text=True, check=True)
+        self.assertEqual(json.loads(plain.stdout)["profile"], "neat2002")
+        self.assertEqual(plain.stdout, subprocess.run(
+            [EXE, *args, "--profile", "neat2002"], capture_output=True, text=True,
+            check=True).stdout)
+
+
 class BadSeeds(unittest.TestCase):
     def test_a_bad_range_is_exit_2_naming_the_option(self):
         for bad in ("3-1", "a-b", "7", "1-", "1-5000"):

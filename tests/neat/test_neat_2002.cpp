@@ -14,6 +14,7 @@
 #include "morphodev/neat/benchmarks.hpp"
 #include "morphodev/neat/genome.hpp"
 #include "morphodev/neat/innovation_database.hpp"
+#include "morphodev/neat/network.hpp"
 #include "morphodev/neat/population.hpp"
 #include "morphodev/neat/rng.hpp"
 
@@ -531,5 +532,139 @@ TEST_CASE("neat 2002: offspring_fraction_carry keeps the population size") {
     pop.epoch();
     REQUIRE(pop.genomes().size() == 60);
     REQUIRE(pop.species_count() > 3);
+  }
+}
+
+namespace {
+
+/// Add-link on minimal genomes of 2 inputs, the bias and 1 output (every feed-forward pair
+/// taken), 200 seeds, one database, recurrent links only and never self-loops.
+std::vector<Genome> recurrent_link_added(bool parallel, InnovationDatabase& db) {
+  NeatParameters p;
+  p.recurrent_prob = 1.0;
+  p.recurrent_loop_prob = 0.0;
+  p.output_links_recurrent = true;
+  p.parallel_recurrent_links = parallel;
+  std::vector<Genome> out;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    Rng rng(seed);
+    Genome g = Genome::minimal(3, 1, p, db, rng);
+    if (g.mutate_add_link(p, db, rng)) out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("neat 2002: parallel_recurrent_links adds a recurrent link beside a feed-forward one") {
+  InnovationDatabase plain(5);
+  REQUIRE(recurrent_link_added(false, plain).empty());
+
+  InnovationDatabase db(5);
+  const std::vector<Genome> added = recurrent_link_added(true, db);
+  REQUIRE(added.size() > 150);
+  std::map<std::pair<int, int>, int> innovation_of;
+  for (const Genome& g : added) {
+    const LinkGene& l = g.links().back();
+    REQUIRE(l.recurrent);
+    REQUIRE(g.has_link(l.from, l.to, false));  // the feed-forward link of the same pair
+    for (const LinkGene& other : g.links()) {
+      if (&other != &l) REQUIRE(other.innovation != l.innovation);
+    }
+    const auto [it, first] = innovation_of.emplace(std::make_pair(l.from, l.to), l.innovation);
+    REQUIRE(it->second == l.innovation);  // the same parallel link, the same number
+    REQUIRE_NOTHROW(g.check());
+    REQUIRE(Genome::from_json(g.to_json()) == g);
+  }
+  REQUIRE(innovation_of.size() == 3);  // from each input and the bias
+  REQUIRE(InnovationDatabase::from_json(db.to_json()) == db);
+  REQUIRE_FALSE(InnovationDatabase::from_json(db.to_json()) == InnovationDatabase(5));
+}
+
+TEST_CASE("neat 2002: a parallel link adds its weight to the other's in the network") {
+  InnovationDatabase db(5);
+  const Genome g = recurrent_link_added(true, db).front();
+  const LinkGene& extra = g.links().back();
+  nlohmann::json merged = g.to_json();
+  merged["links"].erase(merged["links"].size() - 1);
+  for (auto& l : merged["links"]) {
+    if (l["from"] == extra.from && l["to"] == extra.to) {
+      l["weight"] = l["weight"].get<double>() + extra.weight;
+    }
+  }
+  Network a(g);
+  Network b(Genome::from_json(merged));
+  const double in[3] = {0.3, -0.7, 1.0};  // the bias last
+  a.set_inputs(in, 3);
+  b.set_inputs(in, 3);
+  a.activate();
+  b.activate();
+  REQUIRE(a.outputs()[0] == Approx(b.outputs()[0]).epsilon(1e-12));
+  REQUIRE(a.outputs()[0] != 0.5);
+}
+
+TEST_CASE("neat 2002: a genome with two links of one pair and one recurrent flag is refused") {
+  nlohmann::json j = nlohmann::json::parse(
+      R"({"format":"morphodev-genome","version":1,"neurons":[{"id":0,"type":"bias"},)"
+      R"({"id":1,"type":"output"}],"links":[{"innovation":0,"from":0,"to":1,"weight":0.5},)"
+      R"({"innovation":3,"from":0,"to":1,"weight":0.25,"recurrent":true}]})");
+  REQUIRE_NOTHROW(Genome::from_json(j));
+  j["links"][1]["recurrent"] = false;
+  try {
+    Genome::from_json(j, "g.json");
+    FAIL("accepted");
+  } catch (const morphodev::InputError& e) {
+    REQUIRE_THAT(e.what(), Catch::Contains("g.json") &&
+                               Catch::Contains("links 0 and 3 join the same neurons with the same "
+                                               "recurrent flag"));
+  }
+}
+
+TEST_CASE("neat 2002: parallel_recurrent_links keeps genomes valid through splits and matings") {
+  for (bool forever : {true, false}) {
+    NeatParameters p;
+    p.population_size = 60;
+    p.recurrent_prob = 0.5;
+    p.recurrent_loop_prob = 0.2;
+    p.output_links_recurrent = true;
+    p.parallel_recurrent_links = true;
+    p.mutate_add_link_prob = 0.5;
+    p.mutate_add_neuron_prob = 0.3;
+    p.innovations_forever = forever;
+    Population pop(p, 4, 1, 7);
+    Rng fitness(11);
+    int parallel = 0;
+    for (int generation = 0; generation < 40; ++generation) {
+      for (std::size_t i = 0; i < pop.genomes().size(); ++i) pop.set_fitness(i, fitness.uniform());
+      REQUIRE_NOTHROW(pop.epoch());
+      for (const Genome& g : pop.genomes()) {
+        REQUIRE_NOTHROW(g.check());
+        for (const LinkGene& l : g.links()) parallel += g.has_link(l.from, l.to, !l.recurrent);
+      }
+    }
+    REQUIRE(parallel > 0);
+  }
+}
+
+TEST_CASE("neat 2002: add-link never gives a genome an innovation number it already has") {
+  NeatParameters p;
+  p.recurrent_prob = 0.0;
+  p.parallel_recurrent_links = true;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    InnovationDatabase db(5);
+    Rng rng(seed);
+    Genome g = Genome::minimal(3, 2, p, db, rng);
+    g.add_hidden_layer(1, p, db, rng);
+    // An input -> hidden link flagged recurrent under its feed-forward number (as a genome
+    // read from a file may be): a new feed-forward link of that pair would repeat the number.
+    nlohmann::json j = g.to_json();
+    for (auto& l : j["links"]) {
+      if (l["to"] == 5 && l["from"] == 0) l["recurrent"] = true;
+    }
+    g = Genome::from_json(j);
+    const std::size_t before = g.links().size();
+    REQUIRE_NOTHROW(g.mutate_add_link(p, db, rng));
+    REQUIRE(g.links().size() <= before + 1);
+    REQUIRE_NOTHROW(g.check());
   }
 }

@@ -93,6 +93,18 @@ bool Genome::has_link(int from, int to) const {
                      [&](const LinkGene& l) { return l.from == from && l.to == to; });
 }
 
+bool Genome::has_link(int from, int to, bool recurrent) const {
+  return std::any_of(links_.begin(), links_.end(), [&](const LinkGene& l) {
+    return l.from == from && l.to == to && l.recurrent == recurrent;
+  });
+}
+
+bool Genome::has_innovation(int innovation) const {
+  auto it = std::lower_bound(links_.begin(), links_.end(), innovation,
+                             [](const LinkGene& l, int key) { return l.innovation < key; });
+  return it != links_.end() && it->innovation == innovation;
+}
+
 void Genome::add_neuron(const NeuronGene& neuron) {
   if (find_neuron(neuron.id)) {
     throw std::invalid_argument("Genome::add_neuron: duplicate id " + std::to_string(neuron.id));
@@ -109,7 +121,9 @@ void Genome::add_link(const LinkGene& link) {
   if (to->type == NeuronType::input || to->type == NeuronType::bias) {
     throw std::invalid_argument("Genome::add_link: a link cannot end at an input");
   }
-  if (has_link(link.from, link.to)) throw std::invalid_argument("Genome::add_link: duplicate pair");
+  if (has_link(link.from, link.to, link.recurrent)) {
+    throw std::invalid_argument("Genome::add_link: duplicate pair and recurrent flag");
+  }
   auto it = std::lower_bound(links_.begin(), links_.end(), link.innovation,
                              [](const LinkGene& l, int key) { return l.innovation < key; });
   if (it != links_.end() && it->innovation == link.innovation) {
@@ -177,7 +191,10 @@ void Genome::check() const {
       fail("link " + std::to_string(l.innovation) + " ends at an input");
     }
     for (std::size_t k = 0; k < i; ++k) {
-      if (links_[k].from == l.from && links_[k].to == l.to) fail("duplicate link pair");
+      if (links_[k].from == l.from && links_[k].to == l.to && links_[k].recurrent == l.recurrent) {
+        fail("links " + std::to_string(links_[k].innovation) + " and " +
+             std::to_string(l.innovation) + " join the same neurons with the same recurrent flag");
+      }
     }
   }
 }

@@ -47,7 +47,8 @@ bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innova
       from = from_bias ? bias_id : neurons_[rng.below(neurons_.size())].id;
       if (from == to) continue;
     }
-    if (has_link(from, to)) continue;
+    const bool parallel = p.parallel_recurrent_links;
+    if (parallel ? has_link(from, to, recurrent) : has_link(from, to)) continue;
     const bool cycle = loop || reaches(to, from);
     const bool output_link =
         p.output_links_recurrent && (find_neuron(from)->type == NeuronType::output ||
@@ -56,9 +57,12 @@ bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innova
     LinkGene l;
     l.from = from;
     l.to = to;
-    l.innovation = innovations.link_innovation(from, to);
-    const std::optional<double> shared =
-        p.new_link_weight_shared ? innovations.generation_link_weight(from, to) : std::nullopt;
+    const bool kind = parallel && recurrent;  // the innovation record's recurrent flag
+    l.innovation = innovations.link_innovation(from, to, kind);
+    if (has_innovation(l.innovation)) continue;  // a link this genome has, under another flag
+    const std::optional<double> shared = p.new_link_weight_shared
+                                             ? innovations.generation_link_weight(from, to, kind)
+                                             : std::nullopt;
     if (shared) {
       l.weight = *shared;
       if (p.compatibility_mutation_num) l.mutation_num = 0.0;
@@ -66,9 +70,11 @@ bool Genome::mutate_add_link(const NeatParameters& p, InnovationDatabase& innova
       const double range =
           p.new_link_weight_range > 0.0 ? p.new_link_weight_range : p.weight_replacement_max_power;
       l.weight = clamp(rng.uniform(-range, range), -p.max_weight, p.max_weight);
-      if (p.new_link_weight_shared) innovations.record_generation_link_weight(from, to, l.weight);
+      if (p.new_link_weight_shared) {
+        innovations.record_generation_link_weight(from, to, kind, l.weight);
+      }
     }
-    l.recurrent = cycle;
+    l.recurrent = parallel ? recurrent : cycle;
     add_link(l);
     return true;
   }
@@ -117,19 +123,23 @@ bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& inno
       links_[index].enabled = false;
     }
     add_neuron(hidden_neuron(id, p));
+    // The flags as in Stanley's code under parallel_recurrent_links (the link in carries the
+    // split link's, the link out none); the innovation record tells them apart there.
+    const bool parallel = p.parallel_recurrent_links;
     LinkGene in;
     in.from = old.from;
     in.to = id;
-    in.innovation = innovations.link_innovation(in.from, in.to);
+    in.recurrent = parallel && old.recurrent;
+    in.innovation = innovations.link_innovation(in.from, in.to, in.recurrent);
     in.weight = 1.0;
     if (p.compatibility_mutation_num) in.mutation_num = 0.0;
     add_link(in);
     LinkGene out;
     out.from = id;
     out.to = old.to;
-    out.innovation = innovations.link_innovation(out.from, out.to);
+    out.recurrent = !parallel && old.recurrent;
+    out.innovation = innovations.link_innovation(out.from, out.to, parallel && out.recurrent);
     out.weight = old.weight;
-    out.recurrent = old.recurrent;
     if (p.compatibility_mutation_num) out.mutation_num = 0.0;
     add_link(out);
     return true;

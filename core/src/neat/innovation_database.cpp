@@ -6,11 +6,12 @@ namespace morphodev::neat {
 
 InnovationDatabase::InnovationDatabase(int first_hidden_id) : next_neuron_id_(first_hidden_id) {}
 
-int InnovationDatabase::link_innovation(int from, int to) {
+int InnovationDatabase::link_innovation(int from, int to, bool recurrent) {
+  auto& links = recurrent ? recurrent_links_ : links_;
   const auto key = std::make_pair(from, to);
-  auto it = links_.find(key);
-  if (it != links_.end()) return it->second;
-  links_.emplace(key, next_innovation_);
+  auto it = links.find(key);
+  if (it != links.end()) return it->second;
+  links.emplace(key, next_innovation_);
   return next_innovation_++;
 }
 
@@ -23,32 +24,38 @@ int InnovationDatabase::split_neuron(int from, int to, const std::function<bool(
   return next_neuron_id_++;
 }
 
-std::optional<double> InnovationDatabase::generation_link_weight(int from, int to) const {
-  auto it = link_weights_.find(std::make_pair(from, to));
+std::optional<double> InnovationDatabase::generation_link_weight(int from, int to,
+                                                                 bool recurrent) const {
+  auto it = link_weights_.find(std::make_tuple(from, to, recurrent));
   if (it == link_weights_.end()) return std::nullopt;
   return it->second;
 }
 
-void InnovationDatabase::record_generation_link_weight(int from, int to, double weight) {
-  link_weights_.emplace(std::make_pair(from, to), weight);
+void InnovationDatabase::record_generation_link_weight(int from, int to, bool recurrent,
+                                                        double weight) {
+  link_weights_.emplace(std::make_tuple(from, to, recurrent), weight);
 }
 
 void InnovationDatabase::clear() {
   links_.clear();
+  recurrent_links_.clear();
   splits_.clear();
 }
 
 nlohmann::json InnovationDatabase::to_json() const {
-  nlohmann::json links = nlohmann::json::array();
-  for (const auto& [key, innovation] : links_) {
-    links.push_back({key.first, key.second, innovation});
-  }
+  auto list = [](const std::map<std::pair<int, int>, int>& m) {
+    nlohmann::json links = nlohmann::json::array();
+    for (const auto& [key, innovation] : m) links.push_back({key.first, key.second, innovation});
+    return links;
+  };
   nlohmann::json splits = nlohmann::json::array();
   for (const auto& [key, ids] : splits_) splits.push_back({key.first, key.second, ids});
-  return {{"next_innovation", next_innovation_},
-          {"next_neuron_id", next_neuron_id_},
-          {"links", links},
-          {"splits", splits}};
+  nlohmann::json j = {{"next_innovation", next_innovation_},
+                      {"next_neuron_id", next_neuron_id_},
+                      {"links", list(links_)},
+                      {"splits", splits}};
+  if (!recurrent_links_.empty()) j["recurrent_links"] = list(recurrent_links_);
+  return j;
 }
 
 InnovationDatabase InnovationDatabase::from_json(const nlohmann::json& j, const std::string& file,
@@ -66,20 +73,24 @@ InnovationDatabase InnovationDatabase::from_json(const nlohmann::json& j, const 
   InnovationDatabase db;
   db.next_innovation_ = integer(j["next_innovation"], pointer + "/next_innovation");
   db.next_neuron_id_ = integer(j["next_neuron_id"], pointer + "/next_neuron_id");
-  const auto& links = j["links"];
-  if (!links.is_array()) throw InputError(file, pointer + "/links", "expected an array");
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    const std::string where = pointer + "/links/" + std::to_string(i);
-    if (!links[i].is_array() || links[i].size() != 3) {
-      throw InputError(file, where, "expected [from, to, innovation]");
+  auto read_links = [&](const char* key, std::map<std::pair<int, int>, int>& into) {
+    const auto& links = j[key];
+    const std::string at = pointer + "/" + key;
+    if (!links.is_array()) throw InputError(file, at, "expected an array");
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const std::string where = at + "/" + std::to_string(i);
+      if (!links[i].is_array() || links[i].size() != 3) {
+        throw InputError(file, where, "expected [from, to, innovation]");
+      }
+      const int innovation = integer(links[i][2], where + "/2");
+      if (innovation >= db.next_innovation_) {
+        throw InputError(file, where + "/2", "expected an innovation below next_innovation");
+      }
+      into[{integer(links[i][0], where + "/0"), integer(links[i][1], where + "/1")}] = innovation;
     }
-    const int innovation = integer(links[i][2], where + "/2");
-    if (innovation >= db.next_innovation_) {
-      throw InputError(file, where + "/2", "expected an innovation below next_innovation");
-    }
-    db.links_[{integer(links[i][0], where + "/0"), integer(links[i][1], where + "/1")}] =
-        innovation;
-  }
+  };
+  read_links("links", db.links_);
+  if (j.contains("recurrent_links")) read_links("recurrent_links", db.recurrent_links_);
   const auto& splits = j["splits"];
   if (!splits.is_array()) throw InputError(file, pointer + "/splits", "expected an array");
   for (std::size_t i = 0; i < splits.size(); ++i) {

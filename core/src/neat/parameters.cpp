@@ -148,6 +148,7 @@ void for_each_field(P& p, V&& v) {
   v("new_link_weight_range", p.new_link_weight_range, 0.0, kInf);
   v("new_link_weight_shared", p.new_link_weight_shared);
   v("output_links_recurrent", p.output_links_recurrent);
+  v("parallel_recurrent_links", p.parallel_recurrent_links);
   v("max_weight", p.max_weight, 0.0, kInf);
   v("init_weight_range", p.init_weight_range, 0.0, kInf);
   v("mutate_neuron_biases_prob", p.mutate_neuron_biases_prob, 0.0, kInf);

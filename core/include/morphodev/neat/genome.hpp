@@ -46,7 +46,8 @@ struct NeuronGene {
 
 /// One link gene.
 struct LinkGene {
-  /// Historical marking: the same (from, to) pair has the same number in the whole run.
+  /// Historical marking: the same (from, to) pair has the same number in the whole run (with
+  /// parallel_recurrent_links: the same pair and recurrent flag).
   int innovation = 0;
   /// Source neuron id.
   int from = 0;
@@ -56,7 +57,9 @@ struct LinkGene {
   double weight = 0.0;
   /// Disabled genes are inherited but not expressed in the network.
   bool enabled = true;
-  /// The link closed a cycle (or is a self-loop) when it was created.
+  /// The link closed a cycle (or is a self-loop) when it was created; with
+  /// parallel_recurrent_links, add-link's classification (also links into or out of outputs
+  /// under output_links_recurrent).
   bool recurrent = false;
   /// With compatibility_mutation_num: the weight the compatibility distance compares when it is
   /// not the current one (a link made after its genome's last weight mutation); unset otherwise.
@@ -100,11 +103,16 @@ class Genome {
   const NeuronGene* find_neuron(int id) const;
   /// A link gene (enabled or not) from -> to exists.
   bool has_link(int from, int to) const;
+  /// A link gene (enabled or not) from -> to with this recurrent flag exists.
+  bool has_link(int from, int to, bool recurrent) const;
+  /// A link gene (enabled or not) with this innovation number exists.
+  bool has_innovation(int innovation) const;
 
   /// Adds a neuron gene, keeping id order. @throws std::invalid_argument on a duplicate id.
   void add_neuron(const NeuronGene& neuron);
   /// Adds a link gene, keeping innovation order. @throws std::invalid_argument when an
-  /// endpoint is missing, the target is an input, or the innovation or pair already exists.
+  /// endpoint is missing, the target is an input, or the innovation or a link with the same
+  /// pair and recurrent flag already exists.
   void add_link(const LinkGene& link);
 
   /// Adds one new link (recurrent with recurrent_prob, a self-loop with recurrent_loop_prob of

@@ -287,6 +287,11 @@ struct NeatParameters {
   /// Add-link counts a link into or out of an output as recurrent (Stanley's NEAT code): a
   /// feed-forward new link never touches an output, the recurrent_prob branch may.
   bool output_links_recurrent = false;
+  /// Links are told apart by their recurrent flag, as in Stanley's NEAT code: a new link may
+  /// run beside one between the same two neurons when add-link classifies it the other way
+  /// (with output_links_recurrent: a recurrent link beside a feed-forward link into an output),
+  /// gets its own innovation number, and carries add-link's classification as its flag.
+  bool parallel_recurrent_links = false;
   /// Weights are clamped to [-max_weight, max_weight].
   double max_weight = 10.0;
   /// Initial genomes draw their weights uniformly in [-init_weight_range, init_weight_range].
