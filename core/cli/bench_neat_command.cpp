@@ -131,10 +131,12 @@ int run_task(const BenchNeatOptions& o) {
                                                     : (is_xor       ? 100
                                                        : velocities ? 200
                                                                     : 150);
-  neat::NeatParameters p = o.profile == "tuned" ? (is_xor       ? nb::xor_parameters()
-                                                   : velocities ? nb::pole_parameters()
-                                                                : nb::pole_nv_parameters())
-                                                : nb::neat_2002_parameters(o.task == "pole-nv");
+  const bool large = o.task == "pole-nv";
+  neat::NeatParameters p = o.profile == "tuned"           ? (is_xor       ? nb::xor_parameters()
+                                                             : velocities ? nb::pole_parameters()
+                                                                          : nb::pole_nv_parameters())
+                           : o.profile == "neat2002-code" ? nb::neat_2002_code_parameters(large)
+                                                          : nb::neat_2002_parameters(large);
   if (!o.ablate.empty()) p = nb::ablate(p, o.ablate);
   if (!o.neat_json.empty()) {
     nlohmann::json set;
@@ -330,9 +332,10 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
   cmd->add_option("--threads", options->threads, kThreadsHelp)->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", options->json, "print the figures as one JSON object");
   cmd->add_option("--profile", options->profile,
-                  "neat2002 (default: the 2002 paper's settings, one profile for every task) or "
-                  "tuned (the earlier per-task sets of docs/neat-benchmarks.md)")
-      ->check(CLI::IsMember({"neat2002", "tuned"}));
+                  "neat2002 (default: the 2002 paper's settings, one profile for every task), "
+                  "neat2002-code (the same values run by the mechanisms of the paper's released "
+                  "code) or tuned (the earlier per-task sets of docs/neat-benchmarks.md)")
+      ->check(CLI::IsMember({"neat2002", "neat2002-code", "tuned"}));
   cmd->add_option("--ablate", options->ablate,
                   "leave out one component, as the paper's ablations: mating, speciation (one "
                   "species, from random initial topologies), growth (fixed topology) or "

@@ -48,6 +48,14 @@ class DefaultProfile(unittest.TestCase):
             [EXE, *args, "--profile", "neat2002"], capture_output=True, text=True,
             check=True).stdout)
 
+    def test_the_code_profile_is_named_in_the_output(self):
+        args = ["bench", "neat", "xor", "--max-generations", "5", "--json", "--runs", "2",
+                "--profile", "neat2002-code"]
+        out = json.loads(subprocess.run([EXE, *args], capture_output=True, text=True,
+                                        check=True).stdout)
+        self.assertEqual(out["profile"], "neat2002-code")
+        self.assertTrue(out["parameters"]["parallel_recurrent_links"])
+
 
 class BadSeeds(unittest.TestCase):
     def test_a_bad_range_is_exit_2_naming_the_option(self):

@@ -193,6 +193,34 @@ TEST_CASE("neat 2002: initial topologies hidden_layer and random") {
   REQUIRE(sizes.size() >= 3);
 }
 
+TEST_CASE("neat 2002: the code profile changes the mechanisms only, never the paper's values") {
+  for (bool large : {false, true}) {
+    const nlohmann::json text = bench::neat_2002_parameters(large).to_json();
+    const nlohmann::json code = bench::neat_2002_code_parameters(large).to_json();
+    std::set<std::string> changed;
+    for (const auto& [key, value] : text.items()) {
+      if (code.at(key) != value) changed.insert(key);
+    }
+    REQUIRE(changed == std::set<std::string>{"champion_min_offspring",
+                                             "champion_min_species_size",
+                                             "innovations_forever",
+                                             "mate_draws",
+                                             "multipoint_crossover_rate",
+                                             "mutate_weights_severe_prob",
+                                             "mutation_scheme",
+                                             "new_link_weight_range",
+                                             "offspring_fraction_carry",
+                                             "output_links_recurrent",
+                                             "parallel_recurrent_links",
+                                             "stagnant_species",
+                                             "stagnation_penalty",
+                                             "stagnation_spares_best",
+                                             "survival_rate",
+                                             "weight_mutation_neat_code"});
+    REQUIRE_NOTHROW(bench::neat_2002_code_parameters(large).validate());
+  }
+}
+
 TEST_CASE("neat 2002: the profile and the ablations") {
   const NeatParameters small = bench::neat_2002_parameters(false);
   const NeatParameters large = bench::neat_2002_parameters(true);

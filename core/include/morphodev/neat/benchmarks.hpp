@@ -70,6 +70,9 @@ NeatParameters pole_nv_parameters();
 /// from its code instead): population 150, or 1,000 with c3 = 3, threshold 4 and add-link 0.3
 /// for the larger population (double pole without velocities). One profile for every task.
 NeatParameters neat_2002_parameters(bool large_population);
+/// The same values run by the mechanisms of the paper's released NEAT code where they differ
+/// from its text (docs/neat-benchmarks.md, "The released code's mechanisms").
+NeatParameters neat_2002_code_parameters(bool large_population);
 /// The paper's ablations: "mating" (no crossover), "speciation" (one species), "growth" (a
 /// fixed topology: 10 hidden neurons fully connected, no structural mutation),
 /// "initial-topology" (random initial topologies, up to 10 hidden neurons).

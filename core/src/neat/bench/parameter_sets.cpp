@@ -160,6 +160,37 @@ NeatParameters neat_2002_parameters(bool large_population) {
   return p;
 }
 
+NeatParameters neat_2002_code_parameters(bool large_population) {
+  // The paper's values as in neat_2002_parameters(), run by the mechanisms of its released
+  // code (NEAT C++ 1.2.1, genome.cpp, species.cpp, population.cpp) where the two differ: a
+  // structural mutation excludes the others; innovations matched within a generation; matching
+  // weights averaged in 40 % of matings; a species' champion copied when it gets more than five
+  // offspring; new links U(-1, 1); a link into or out of an output counts as recurrent, and a
+  // recurrent link may run beside a feed-forward one; its weight mutation (severe in half);
+  // stagnant species (the best too) penalised x0.01; the second parent drawn once; survival
+  // 20 % (its XOR and double pole files); offspring from each genome's expected share, the
+  // fractions carried on. Kept from the profile: add-neuron's oldest-first split of small
+  // genomes (the list-based code the paper ran; 1.2.1 splits uniformly).
+  NeatParameters p = neat_2002_parameters(large_population);
+  p.mutation_scheme = MutationScheme::neat;
+  p.innovations_forever = false;
+  p.multipoint_crossover_rate = 0.6;
+  p.champion_min_species_size = 0;
+  p.champion_min_offspring = 6;
+  p.new_link_weight_range = 1.0;
+  p.output_links_recurrent = true;
+  p.parallel_recurrent_links = true;
+  p.weight_mutation_neat_code = true;
+  p.mutate_weights_severe_prob = 0.5;
+  p.stagnant_species = StagnantSpecies::penalize;
+  p.stagnation_penalty = 0.01;
+  p.stagnation_spares_best = false;
+  p.mate_draws = 1;
+  p.survival_rate = 0.2;
+  p.offspring_fraction_carry = true;
+  return p;
+}
+
 NeatParameters ablate(NeatParameters p, const std::string& component) {
   if (component == "mating") {
     p.crossover_rate = 0.0;
