@@ -48,6 +48,14 @@ class DefaultProfile(unittest.TestCase):
             [EXE, *args, "--profile", "neat2002"], capture_output=True, text=True,
             check=True).stdout)
 
+    def test_the_code_profile_on_pole_nv_does_not_depend_on_the_thread_count(self):
+        args = [EXE, "bench", "neat", "pole-nv", "--profile", "neat2002-code", "--runs", "2",
+                "--seed", "7", "--max-generations", "8", "--json"]
+        one = subprocess.run(args + ["--threads", "1"], capture_output=True, check=True).stdout
+        two = subprocess.run(args + ["--threads", "2"], capture_output=True, check=True).stdout
+        self.assertEqual(one, two)
+        self.assertEqual(json.loads(one)["runs"], 2)
+
     def test_the_code_profile_is_named_in_the_output(self):
         args = ["bench", "neat", "xor", "--max-generations", "5", "--json", "--runs", "2",
                 "--profile", "neat2002-code"]
