@@ -344,12 +344,12 @@ void add_bench_neat_command(CLI::App& bench, Action& action) {
   cmd->add_option("--champion-test", options->champion_test,
                   "pole-nv: the genome tested each generation: best (the generation's best; "
                   "default of the tuned profile) or species (Stanley's NEAT code: the champion "
-                  "of the best species not tested since it improved; default of neat2002)")
+                  "of the best species not tested since it improved; default of the neat2002 profiles)")
       ->check(CLI::IsMember({"best", "species"}));
   cmd->add_option("--pole-setup", options->pole_setup,
                   "pole, pole-nv: gruau (long pole at 4.5 degrees, bias input 1; default of the "
                   "tuned profile) or neat-code (Stanley's NEAT code: 0.07 rad, bias input 0.5; "
-                  "default of neat2002)")
+                  "default of the neat2002 profiles)")
       ->check(CLI::IsMember({"gruau", "neat-code"}));
   cmd->add_option("--neat", options->neat_json,
                   "JSON object of NEAT parameters set over the profile, e.g. "
