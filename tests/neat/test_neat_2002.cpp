@@ -696,3 +696,27 @@ TEST_CASE("neat 2002: add-link never gives a genome an innovation number it alre
     REQUIRE_NOTHROW(g.check());
   }
 }
+
+TEST_CASE("neat 2002: a bad recurrent_links record names its pointer") {
+  InnovationDatabase db(5);
+  recurrent_link_added(true, db);
+  const nlohmann::json good = db.to_json();
+  REQUIRE(good.contains("recurrent_links"));
+  REQUIRE_FALSE(InnovationDatabase(5).to_json().contains("recurrent_links"));
+  auto problem = [](const nlohmann::json& j) {
+    try {
+      InnovationDatabase::from_json(j, "c.json", "/population/innovations");
+    } catch (const morphodev::InputError& e) {
+      return e.problems()[0].pointer + ": " + e.problems()[0].message;
+    }
+    return std::string("<no error>");
+  };
+  nlohmann::json j = good;
+  j["recurrent_links"][0] = {1, 4};
+  REQUIRE(problem(j) ==
+          "/population/innovations/recurrent_links/0: expected [from, to, innovation]");
+  j = good;
+  j["recurrent_links"][0][2] = good["next_innovation"];
+  REQUIRE(problem(j) == "/population/innovations/recurrent_links/0/2: expected an innovation "
+                        "below next_innovation");
+}
