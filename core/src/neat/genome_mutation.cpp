@@ -138,7 +138,7 @@ bool Genome::mutate_add_neuron(const NeatParameters& p, InnovationDatabase& inno
     out.from = id;
     out.to = old.to;
     out.recurrent = !parallel && old.recurrent;
-    out.innovation = innovations.link_innovation(out.from, out.to, parallel && out.recurrent);
+    out.innovation = innovations.link_innovation(out.from, out.to);  // feed-forward record
     out.weight = old.weight;
     if (p.compatibility_mutation_num) out.mutation_num = 0.0;
     add_link(out);

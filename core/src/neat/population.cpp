@@ -172,9 +172,7 @@ std::vector<int> Population::offspring_counts(const std::vector<bool>& eligible,
     std::vector<std::vector<double>> expected(species_.size());
     for (std::size_t s = 0; s < species_.size(); ++s) {
       if (!eligible[s]) continue;
-      std::vector<std::size_t> members = species_[s].members;
-      std::stable_sort(members.begin(), members.end(),
-                       [&](std::size_t a, std::size_t b) { return fitness_[a] > fitness_[b]; });
+      const std::vector<std::size_t>& members = species_[s].members;  // best first (epoch)
       const double per_member = modifier[s] / static_cast<double>(members.size());
       for (std::size_t m : members) {
         expected[s].push_back(size * value(fitness_[m]) * per_member / total);

@@ -101,6 +101,7 @@ class Population {
  private:
   Population() = default;
   void speciate();
+  /// Offspring per species; expects each species' members sorted best first, as epoch() does.
   std::vector<int> offspring_counts(const std::vector<bool>& eligible,
                                    const std::vector<bool>& stagnant) const;
   std::size_t parent_pool(std::size_t species_size) const;
