@@ -8,7 +8,7 @@ import synthetic
 from helpers import TempDirCase, assert_image, run_tool
 
 FIGURES = ["fitness_curves", "best_run_curves", "final_fitness_selected", "final_fitness_all",
-           "robustness", "species_sizes"]
+           "robustness", "species_sizes", "fitness_curves_growth", "fitness_curves_mr"]
 
 
 class SuiteFigures(TempDirCase):

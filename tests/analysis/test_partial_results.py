@@ -52,6 +52,11 @@ class PartialSuite(TempDirCase):
     def test_exit_code_is_zero(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr)
 
+    def test_a_family_figure_needs_two_conditions_of_the_family(self):
+        out = self.tmp / "suite" / "analysis"
+        assert_image(self, out / "fitness_curves_growth.png")  # growth_20 and growth_60
+        self.assertFalse((out / "fitness_curves_mr.png").exists())  # mr_60 has no runs
+
     def test_unfinished_condition_is_said_and_skipped(self):
         self.assertIn("mr_60: no results yet", self.result.stderr)
         self.assertNotIn("mr_60", self.rows)

@@ -186,6 +186,7 @@ def main(argv=None):
         written += figures.best_run_curves(with_curves, colours, out_dir)
     else:
         notes.append("no generations.csv for the chosen conditions: no fitness-curve figures")
+    written += figures.family_curves(experiments, baseline, colours, out_dir)
     if authors_data.is_dir():
         written += figures.authors_runs(experiments, colours, authors_data, out_dir)
     written += figures.final_boxplot(curve_exps, table, colours, baseline, out_dir,

@@ -62,6 +62,50 @@ def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
                                    out_dir, stem)
 
 
+def family_curves(experiments, baseline, colours, out_dir):
+    """Per family of two or more conditions with generations (Growth-N, MR-N): one panel per
+    condition, its median best fitness and 25-75 % band over the baseline's, as
+    fitness_curves_<family>.*; returns the paths written."""
+    base = next((e for e in experiments if e.name == baseline and e.generations), None)
+    families = {}
+    for exp in experiments:
+        if exp.name != baseline and exp.generations:
+            families.setdefault(style.family_of(exp.name), []).append(exp)
+    written = []
+    for family, members in sorted(families.items()):
+        if len(members) < 2:
+            continue
+        members.sort(key=lambda e: style.sort_key(e.name))
+        cols = min(3, len(members))
+        rows = -(-len(members) // cols)
+        fig, axes = plt.subplots(rows, cols, figsize=(3.0 * cols, 2.5 * rows), sharex=True,
+                                 sharey=True, squeeze=False)
+        for ax, exp in zip(axes.flat, members):
+            for e in ([base] if base is not None else []) + [exp]:
+                bands = stats.generation_bands(e)
+                c = colours[e.name]
+                ax.fill_between(bands["generation"], bands["q25"], bands["q75"], color=c,
+                                alpha=0.18, linewidth=0)
+                ax.plot(bands["generation"], bands["median"], color=c, linewidth=1.2,
+                        label=f"{style.label(e.name)} (n = {len(e.generations)})")
+            end = stats.development_end(exp)
+            if end is not None:
+                ax.axvline(end, color=colours[exp.name], linestyle=":", linewidth=1.0)
+            ax.set_title(style.label(exp.name))
+            ax.legend(loc="lower right", frameon=False, fontsize="x-small")
+            ax.set_xlim(left=0)
+        for ax in axes.flat[len(members):]:
+            ax.set_visible(False)
+        for ax in axes[-1]:
+            ax.set_xlabel("Generation")
+        for ax in axes[:, 0]:
+            ax.set_ylabel("Best fitness (m)")
+        fig.suptitle("Median best fitness per generation (band: 25–75 % of runs; dotted: "
+                     "development ends)", fontsize="medium")
+        written += style.save(fig, out_dir, f"fitness_curves_{family}")
+    return written
+
+
 #: Conditions whose authors' single run is published (data/paper_2020/STEM_mean_median_best_0.pkl).
 AUTHORS_RUNS = {"nodev": "nodev", "growth_60": "growth", "mr_60": "rom"}
 
