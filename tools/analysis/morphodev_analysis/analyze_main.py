@@ -5,7 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import engines, figures, genome_graph, result_files as rf, stats, style, tables
+from . import cost, engines, figures, genome_graph, result_files as rf, stats, style, tables
 from .errors import InputError
 from .results import load_results, load_robustness
 
@@ -153,6 +153,11 @@ def main(argv=None):
     if paper_md:
         written += paths
         print(paper_md)
+
+    cost_paths = cost.write_cost(experiments, out_dir)
+    if not cost_paths:
+        notes.append("no evaluations, reused_evaluations and wall_s in generations.csv: no cost table")
+    written += cost_paths
 
     if args.engines:
         engine_sets = [(engines.engine_label(experiments, root), experiments)]
