@@ -1,5 +1,6 @@
 """Shared helpers of the analysis tests: where the tools are and how to run them."""
 
+import csv
 import os
 import subprocess
 import sys
@@ -17,6 +18,12 @@ def run_tool(script, *args):
     env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
     return subprocess.run([PYTHON, str(TOOLS / script), *map(str, args)], capture_output=True,
                           text=True, env=env, timeout=600)
+
+
+def read_rows(path):
+    """A CSV table of the analysis as {condition: row}."""
+    with open(path, encoding="utf-8") as f:
+        return {r["condition"]: r for r in csv.DictReader(f)}
 
 
 def assert_non_empty_file(case, path):

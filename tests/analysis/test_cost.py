@@ -1,17 +1,10 @@
 """cost_table: each condition's evaluations, reused share and run time, read from generations.csv."""
 
-import csv
-
 import pandas as pd
 
 import synthetic
-from helpers import TempDirCase, run_tool
+from helpers import TempDirCase, read_rows, run_tool
 from morphodev_analysis import result_files as rf
-
-
-def read_rows(path):
-    with open(path, encoding="utf-8") as f:
-        return {r["condition"]: r for r in csv.DictReader(f)}
 
 
 class CostTable(TempDirCase):

@@ -1,15 +1,9 @@
 """Single experiments, partial suites and suites without a baseline are analysed, not crashed on."""
 
-import csv
 import json
 
 import synthetic
-from helpers import TempDirCase, assert_image, run_tool
-
-
-def read_rows(path):
-    with open(path, encoding="utf-8") as f:
-        return {r["condition"]: r for r in csv.DictReader(f)}
+from helpers import TempDirCase, assert_image, read_rows, run_tool
 
 
 class SingleExperiment(TempDirCase):
