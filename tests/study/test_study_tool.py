@@ -100,6 +100,9 @@ class Study(unittest.TestCase):
         result = self.tool(work, published, "--jobs", "2")
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         self.assertIn("6 runs to do in 2 conditions, 2 at a time", result.stdout)
+        self.assertRegex(result.stdout, r"published \(1 of 6; about \d+ h \d\d min to go at "
+                                        r"this rate\)")
+        self.assertRegex(result.stdout, r"published \(6 of 6\)\n")
         self.assert_same_as_reference(published)
         self.assertTrue(os.path.isfile(os.path.join(work, "growth", "run-02", "run-02",
                                                     "checkpoint.json")))
