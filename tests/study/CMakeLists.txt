@@ -11,6 +11,12 @@ if(TARGET morphodev)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(study:study_tool PROPERTIES ENVIRONMENT "${study_env}" LABELS study
                                                    TIMEOUT 600)
+  # Every published champion of the study re-runs to its recorded fitness.
+  add_test(NAME study:published_champions COMMAND /usr/bin/python3 -m unittest -v
+                                                  test_published_champions
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(study:published_champions PROPERTIES ENVIRONMENT "${study_env}"
+                                                            LABELS study TIMEOUT 900)
   # The study's published results: the first generations of one run per development kind.
   foreach(published paper_2020 paper_2020_simbody)
     if(EXISTS ${PROJECT_SOURCE_DIR}/results/${published})
