@@ -5,7 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import cost, engines, figures, genome_graph, result_files as rf, stats, style, tables
+from . import (cost, engines, figures, genome_graph, nodev_factor, result_files as rf, stats,
+               style, tables)
 from .errors import InputError
 from .results import load_results, load_robustness
 
@@ -154,6 +155,7 @@ def main(argv=None):
         written += paths
         print(paper_md)
 
+    written += nodev_factor.write_nodev_factor(experiments, out_dir)
     cost_paths = cost.write_cost(experiments, out_dir)
     if not cost_paths:
         notes.append("no evaluations, reused_evaluations and wall_s in generations.csv: no cost table")

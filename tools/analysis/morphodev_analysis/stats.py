@@ -54,7 +54,7 @@ def normal_cc_p(u, n_a, n_b):
     return float(min(1.0, 2.0 * stats.norm.sf(z)))
 
 
-def _superiority(x, y, axis=-1):
+def pairwise_superiority(x, y, axis=-1):
     """P(X > Y) + P(X = Y) / 2 over all pairs, along axis (vectorised for scipy's bootstrap)."""
     x = np.moveaxis(np.asarray(x, dtype=float), axis, -1)
     y = np.moveaxis(np.asarray(y, dtype=float), axis, -1)
@@ -77,12 +77,12 @@ def superiority(a, b, level=0.95):
     b = np.asarray(b, dtype=float)
     if len(a) == 0 or len(b) == 0:
         return np.nan, np.nan, np.nan
-    value = float(_superiority(a, b))
+    value = float(pairwise_superiority(a, b))
     if min(len(a), len(b)) < 2:
         return value, np.nan, np.nan
     if np.all(np.concatenate([a, b]) == a[0]):
         return value, value, value
-    result = stats.bootstrap((a, b), _superiority, vectorized=True, paired=False,
+    result = stats.bootstrap((a, b), pairwise_superiority, vectorized=True, paired=False,
                              n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=level,
                              method="percentile",
                              random_state=np.random.default_rng(BOOTSTRAP_SEED))

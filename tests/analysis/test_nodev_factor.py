@@ -1,0 +1,68 @@
+"""nodev_factor: the factor on NoDev's final fitness that brings morphodev's effect sizes closest
+to the paper's."""
+
+import csv
+
+import numpy as np
+
+import synthetic
+from helpers import TempDirCase, run_tool
+from morphodev_analysis import nodev_factor, stats
+
+
+class FitFactor(TempDirCase):
+    nodev = np.linspace(1.0, 2.0, 20)
+
+    def test_recovers_the_factor_that_makes_a_condition_level_with_nodev(self):
+        runs = {"growth_60": 0.9 * self.nodev}
+        factor, rms = nodev_factor.fit_factor(self.nodev, runs, {"growth_60": (0.5,)})
+        self.assertAlmostEqual(factor, 0.9)
+        self.assertAlmostEqual(rms, 0.0)
+
+    def test_an_unknown_direction_takes_the_closer_value(self):
+        runs = {"growth_20": 0.9 * self.nodev}
+        one, _ = nodev_factor.fit_factor(self.nodev, runs, {"growth_20": (0.5,)})
+        both, _ = nodev_factor.fit_factor(self.nodev, runs, {"growth_20": (0.1, 0.5)})
+        self.assertEqual(one, both)
+
+
+class FromResults(TempDirCase):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        rng = np.random.default_rng(3)
+        nodev = rng.uniform(1.0, 1.6, 20)
+        cls.finals = {"nodev": nodev, "growth_60": rng.uniform(1.1, 1.9, 20),
+                      "growth_80": rng.uniform(1.0, 1.8, 20), "mr_60": rng.uniform(0.9, 1.5, 20)}
+        for name, finals in cls.finals.items():
+            dev = "development.none" if name == "nodev" else "development.growth"
+            synthetic.write_experiment(cls.tmp / "suite" / name, name, list(finals),
+                                       generations=5, development=dev)
+        cls.result = run_tool("analyze.py", cls.tmp / "suite")
+        with open(cls.tmp / "suite" / "analysis" / "nodev_factor.csv", encoding="utf-8") as f:
+            cls.rows = list(csv.DictReader(f))
+
+    def test_exit_code_is_zero(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+
+    def test_scaled_effect_sizes_use_the_reported_factor(self):
+        self.assertEqual([r["condition"] for r in self.rows], ["growth_60", "growth_80", "mr_60"])
+        for r in self.rows:
+            x = np.round(self.finals[r["condition"]], 6)  # as summary.csv holds them
+            nodev = np.round(self.finals["nodev"], 6)
+            self.assertAlmostEqual(float(r["A"]), float(stats.pairwise_superiority(x, nodev)), 6)
+            self.assertAlmostEqual(float(r["A_scaled"]), float(
+                stats.pairwise_superiority(x, float(r["factor"]) * nodev)), 6)
+
+    def test_the_factor_lies_in_its_interval_and_fits_better_than_none(self):
+        r = self.rows[0]
+        self.assertLessEqual(float(r["low"]), float(r["factor"]))
+        self.assertLessEqual(float(r["factor"]), float(r["high"]))
+        self.assertLessEqual(float(r["rms"]), float(r["rms_unscaled"]))
+
+    def test_fewer_runs_than_the_papers_give_no_fit(self):
+        suite = synthetic.write_suite(self.tmp / "small", conditions=["nodev", "growth_60",
+                                                                       "mr_60"])
+        result = run_tool("analyze.py", suite)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertFalse((suite / "analysis" / "nodev_factor.csv").exists())

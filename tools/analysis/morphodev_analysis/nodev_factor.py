@@ -1,0 +1,95 @@
+"""How much lower NoDev would have to end for morphodev's conditions to give the paper's effect
+sizes: the factor f on NoDev's final fitness whose A(condition, f x NoDev) come closest to the
+paper's A against NoDev (nodev_factor.*)."""
+
+import numpy as np
+import pandas as pd
+
+from . import paper_2020, stats, style, tables
+
+#: The factors tried, and the bootstrap's resamples and seed.
+FACTORS = np.round(np.arange(0.50, 1.5001, 0.005), 3)
+RESAMPLES = 1000
+SEED = 1
+
+
+def superiority(a, b):
+    """A: the probability that a run of a ends above a run of b (ties half)."""
+    return float(stats.pairwise_superiority(a, b))
+
+
+def fit_factor(nodev, runs, targets, factors=FACTORS):
+    """(f, rms): the factor of factors minimising the mean squared difference between
+    A(runs[c], f x nodev) and the closest of targets[c], over the conditions of targets."""
+    scaled = np.asarray(factors, float)[:, None] * np.asarray(nodev, float)[None, :]
+    errors = np.zeros(len(factors))
+    for c, target in targets.items():
+        a = stats.pairwise_superiority(np.broadcast_to(runs[c], scaled.shape), scaled)
+        errors += np.min([(a - t) ** 2 for t in target], axis=0)
+    i = int(np.argmin(errors))
+    return float(factors[i]), float(np.sqrt(errors[i] / len(targets)))
+
+
+def rms_difference(nodev, runs, targets, factor):
+    """Root-mean-square difference between A(runs[c], factor x nodev) and targets[c]."""
+    nodev = np.asarray(nodev, float)
+    return float(np.sqrt(np.mean([min((superiority(runs[c], factor * nodev) - t) ** 2
+                                      for t in targets[c]) for c in targets])))
+
+
+def nodev_factor(experiments):
+    """(summary dict, per-condition DataFrame), or None without NoDev and two complete
+    conditions the paper gives A for. Complete: the paper's number of runs."""
+    by_name = {e.name: e for e in experiments}
+    if "nodev" not in by_name or len(by_name["nodev"].summary) != paper_2020.RUNS:
+        return None
+    nodev = by_name["nodev"].final_best()
+    runs, targets = {}, {}
+    for name in sorted(paper_2020.PUBLISHED, key=style.sort_key):
+        target = paper_2020.published_superiority(name)
+        if target and name in by_name and len(by_name[name].summary) == paper_2020.RUNS:
+            runs[name], targets[name] = by_name[name].final_best(), target
+    if len(targets) < 2:
+        return None
+    factor, rms = fit_factor(nodev, runs, targets)
+    rng = np.random.default_rng(SEED)
+    boot = [fit_factor(rng.choice(nodev, len(nodev)),
+                       {c: rng.choice(v, len(v)) for c, v in runs.items()}, targets)[0]
+            for _ in range(RESAMPLES)]
+    low, high = np.percentile(boot, [2.5, 97.5])
+    summary = {"factor": factor, "low": float(low), "high": float(high), "rms": rms,
+               "rms_unscaled": rms_difference(nodev, runs, targets, 1.0),
+               "nodev_best_scaled": factor * float(nodev.max()), "conditions": len(targets)}
+    rows = [{"condition": c, "label": style.label(c), "A": superiority(runs[c], nodev),
+             "A_scaled": superiority(runs[c], factor * nodev),
+             "paper_A": "/".join(f"{t:.4g}" for t in targets[c])} for c in targets]
+    return summary, pd.DataFrame(rows)
+
+
+def nodev_factor_markdown(summary, table):
+    """The factor, its interval, and each condition's A as run, scaled and in the paper."""
+    lines = [f"The factor on NoDev's final fitness whose effect sizes come closest to the paper's "
+             f"(least squares over {summary['conditions']} conditions; for a condition whose "
+             f"direction the paper does not give, the closer of its two values): "
+             f"**{summary['factor']:.3f}**, 95 % bootstrap interval [{summary['low']:.3f}, "
+             f"{summary['high']:.3f}] ({RESAMPLES} resamplings of every condition's runs). "
+             f"Root-mean-square difference from the paper's A: {summary['rms']:.3f} "
+             f"(NoDev as run: {summary['rms_unscaled']:.3f}). NoDev's best run times the "
+             f"factor: {summary['nodev_best_scaled']:.3f} m.", "",
+             "| condition | A, NoDev as run | A, NoDev x factor | paper A |", "|---|---|---|---|"]
+    for _, r in table.iterrows():
+        lines.append(f"| {r['label']} | {r['A']:.2f} | {r['A_scaled']:.2f} | {r['paper_A']} |")
+    return "\n".join(lines) + "\n"
+
+
+def write_nodev_factor(experiments, out_dir):
+    """Writes nodev_factor.md and .csv when there is something to fit; returns the paths."""
+    fitted = nodev_factor(experiments)
+    if fitted is None:
+        return []
+    summary, table = fitted
+    for key in ("factor", "low", "high", "rms", "rms_unscaled"):
+        table[key] = summary[key]
+    _, paths = tables.write_markdown_and_csv("nodev_factor", nodev_factor_markdown(*fitted),
+                                             table, out_dir)
+    return paths
