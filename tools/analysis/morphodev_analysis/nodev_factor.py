@@ -24,7 +24,8 @@ def fit_factor(nodev, runs, targets, factors=FACTORS):
     scaled = np.asarray(factors, float)[:, None] * np.asarray(nodev, float)[None, :]
     errors = np.zeros(len(factors))
     for c, target in targets.items():
-        a = stats.pairwise_superiority(np.broadcast_to(runs[c], scaled.shape), scaled)
+        x = np.asarray(runs[c], float)
+        a = stats.pairwise_superiority(np.broadcast_to(x, (len(scaled), len(x))), scaled)
         errors += np.min([(a - t) ** 2 for t in target], axis=0)
     i = int(np.argmin(errors))
     return float(factors[i]), float(np.sqrt(errors[i] / len(targets)))
