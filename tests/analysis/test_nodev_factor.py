@@ -6,7 +6,7 @@ import csv
 import numpy as np
 
 import synthetic
-from helpers import TempDirCase, run_tool
+from helpers import TempDirCase, assert_image, run_tool
 from morphodev_analysis import nodev_factor, stats
 
 
@@ -60,9 +60,14 @@ class FromResults(TempDirCase):
         self.assertLessEqual(float(r["factor"]), float(r["high"]))
         self.assertLessEqual(float(r["rms"]), float(r["rms_unscaled"]))
 
+    def test_the_figure_is_drawn(self):
+        assert_image(self, self.tmp / "suite" / "analysis" / "nodev_factor.png")
+        assert_image(self, self.tmp / "suite" / "analysis" / "nodev_factor.pdf")
+
     def test_fewer_runs_than_the_papers_give_no_fit(self):
         suite = synthetic.write_suite(self.tmp / "small", conditions=["nodev", "growth_60",
                                                                        "mr_60"])
         result = run_tool("analyze.py", suite)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertFalse((suite / "analysis" / "nodev_factor.csv").exists())
+        self.assertFalse((suite / "analysis" / "nodev_factor.png").exists())

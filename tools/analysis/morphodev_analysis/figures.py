@@ -106,6 +106,31 @@ def family_curves(experiments, baseline, colours, out_dir):
     return written
 
 
+def nodev_factor(summary, table, colours, out_dir, stem="nodev_factor"):
+    """Each condition's A against NoDev as run, with NoDev scaled by the fitted factor, and the
+    paper's (both values where it gives no direction), from nodev_factor.nodev_factor()."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.0))
+    x = np.arange(len(table))
+    for i, (_, r) in enumerate(table.iterrows()):
+        paper = [float(v) for v in r["paper_A"].split("/")]
+        if len(paper) > 1:
+            ax.plot([i, i], paper, color="#999999", linewidth=0.8, zorder=1)
+        ax.scatter([i] * len(paper), paper, marker="x", color="black", zorder=3,
+                   label="the paper (both directions where it gives none)" if i == 0 else None)
+        ax.scatter(i - 0.15, r["A"], facecolors="none", edgecolors=colours[r["condition"]],
+                   zorder=2, label="NoDev as run" if i == 0 else None)
+        ax.scatter(i + 0.15, r["A_scaled"], color=colours[r["condition"]], zorder=2,
+                   label=f"NoDev x {summary['factor']:.3f}" if i == 0 else None)
+    ax.axhline(0.5, color="#555555", linestyle="--", linewidth=0.8)
+    ax.set_xticks(x, [style.label(c) for c in table["condition"]])
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("A against NoDev")
+    ax.set_title(f"Effect sizes with NoDev scaled by {summary['factor']:.3f} "
+                 f"[{summary['low']:.3f}, {summary['high']:.3f}]")
+    ax.legend(loc="lower right", frameon=False, fontsize="small")
+    return style.save(fig, out_dir, stem)
+
+
 #: Conditions whose authors' single run is published (data/paper_2020/STEM_mean_median_best_0.pkl).
 AUTHORS_RUNS = {"nodev": "nodev", "growth_60": "growth", "mr_60": "rom"}
 

@@ -83,14 +83,10 @@ def nodev_factor_markdown(summary, table):
     return "\n".join(lines) + "\n"
 
 
-def write_nodev_factor(experiments, out_dir):
-    """Writes nodev_factor.md and .csv when there is something to fit; returns the paths."""
-    fitted = nodev_factor(experiments)
-    if fitted is None:
-        return []
-    summary, table = fitted
-    for key in ("factor", "low", "high", "rms", "rms_unscaled"):
-        table[key] = summary[key]
-    _, paths = tables.write_markdown_and_csv("nodev_factor", nodev_factor_markdown(*fitted),
-                                             table, out_dir)
+def write_nodev_factor(summary, table, out_dir):
+    """Writes nodev_factor.md and .csv (the summary repeated on every row); returns the paths."""
+    csv_table = table.assign(**{key: summary[key]
+                                for key in ("factor", "low", "high", "rms", "rms_unscaled")})
+    _, paths = tables.write_markdown_and_csv("nodev_factor", nodev_factor_markdown(summary, table),
+                                             csv_table, out_dir)
     return paths
