@@ -45,18 +45,22 @@ def _save_generation_figure(fig, ax, experiments, colours, title, out_dir, stem)
     return style.save(fig, out_dir, stem)
 
 
+def _median_band(ax, exp, colour, linewidth):
+    """exp's median best fitness per generation over runs, with its 25-75 % band."""
+    bands = stats.generation_bands(exp)
+    if bands.empty:
+        return
+    ax.fill_between(bands["generation"], bands["q25"], bands["q75"], color=colour, alpha=0.18,
+                    linewidth=0)
+    ax.plot(bands["generation"], bands["median"], color=colour, linewidth=linewidth,
+            label=f"{style.label(exp.name)} (n = {len(exp.generations)})")
+
+
 def fitness_curves(experiments, colours, out_dir, stem="fitness_curves"):
     """Median best fitness per generation across runs, with the 25-75 % band (paper Fig. 2 top)."""
     fig, ax = plt.subplots(figsize=(6.4, 3.2))
     for exp in experiments:
-        bands = stats.generation_bands(exp)
-        if bands.empty:
-            continue
-        c = colours[exp.name]
-        ax.fill_between(bands["generation"], bands["q25"], bands["q75"], color=c, alpha=0.18,
-                        linewidth=0)
-        ax.plot(bands["generation"], bands["median"], color=c, linewidth=1.4,
-                label=f"{style.label(exp.name)} (n = {len(exp.generations)})")
+        _median_band(ax, exp, colours[exp.name], 1.4)
     return _save_generation_figure(fig, ax, experiments, colours,
                                    "Median best fitness per generation (band: 25–75 % of runs)",
                                    out_dir, stem)
@@ -82,15 +86,8 @@ def family_curves(experiments, baseline, colours, out_dir):
                                  sharey=True, squeeze=False)
         for ax, exp in zip(axes.flat, members):
             for e in ([base] if base is not None else []) + [exp]:
-                bands = stats.generation_bands(e)
-                c = colours[e.name]
-                ax.fill_between(bands["generation"], bands["q25"], bands["q75"], color=c,
-                                alpha=0.18, linewidth=0)
-                ax.plot(bands["generation"], bands["median"], color=c, linewidth=1.2,
-                        label=f"{style.label(e.name)} (n = {len(e.generations)})")
-            end = stats.development_end(exp)
-            if end is not None:
-                ax.axvline(end, color=colours[exp.name], linestyle=":", linewidth=1.0)
+                _median_band(ax, e, colours[e.name], 1.2)
+            _dev_end_lines(ax, [exp], colours)
             ax.set_title(style.label(exp.name))
             ax.legend(loc="lower right", frameon=False, fontsize="x-small")
             ax.set_xlim(left=0)

@@ -31,13 +31,6 @@ def fit_factor(nodev, runs, targets, factors=FACTORS):
     return float(factors[i]), float(np.sqrt(errors[i] / len(targets)))
 
 
-def rms_difference(nodev, runs, targets, factor):
-    """Root-mean-square difference between A(runs[c], factor x nodev) and targets[c]."""
-    nodev = np.asarray(nodev, float)
-    return float(np.sqrt(np.mean([min((superiority(runs[c], factor * nodev) - t) ** 2
-                                      for t in targets[c]) for c in targets])))
-
-
 def nodev_factor(experiments):
     """(summary dict, per-condition DataFrame), or None without NoDev and two complete
     conditions the paper gives A for. Complete: the paper's number of runs."""
@@ -59,7 +52,7 @@ def nodev_factor(experiments):
             for _ in range(RESAMPLES)]
     low, high = np.percentile(boot, [2.5, 97.5])
     summary = {"factor": factor, "low": float(low), "high": float(high), "rms": rms,
-               "rms_unscaled": rms_difference(nodev, runs, targets, 1.0),
+               "rms_unscaled": fit_factor(nodev, runs, targets, factors=[1.0])[1],
                "nodev_best_scaled": factor * float(nodev.max()), "conditions": len(targets)}
     rows = [{"condition": c, "label": style.label(c), "A": superiority(runs[c], nodev),
              "A_scaled": superiority(runs[c], factor * nodev),
