@@ -26,6 +26,35 @@ class FitFactor(TempDirCase):
         self.assertEqual(one, both)
 
 
+class Chance(TempDirCase):
+    nodev = np.linspace(1.0, 2.0, 20)
+    runs = {"growth_60": np.linspace(1.0, 2.0, 20)}
+
+    def chance(self, target, factor, nodev=None):
+        nodev = self.nodev if nodev is None else nodev
+        _, rms = nodev_factor.fit_factor(nodev, self.runs, {"growth_60": target}, [1.0])
+        return nodev_factor.chance(nodev, self.runs, {"growth_60": target}, factor, rms,
+                                   np.random.default_rng(1), studies=300)
+
+    def test_a_fit_that_needs_no_factor_is_common_by_chance(self):
+        result = self.chance((0.5,), 1.0)
+        self.assertGreater(result["chance_p_factor"], 0.2)
+        self.assertGreater(result["chance_p_rms"], 0.2)
+        self.assertLess(result["chance_low"], 1.0)
+        self.assertGreater(result["chance_high"], 1.0)
+
+    def test_a_far_target_is_rare_by_chance(self):
+        factor, _ = nodev_factor.fit_factor(self.nodev, self.runs, {"growth_60": (0.95,)})
+        self.assertLess(factor, 0.8)
+        result = self.chance((0.95,), factor)
+        self.assertLess(result["chance_p_factor"], 0.01)
+        self.assertLess(result["chance_p_rms"], 0.01)
+
+    def test_the_best_nodev_run_is_compared_with_the_papers_best_individual(self):
+        self.assertEqual(self.chance((0.5,), 1.0, nodev=self.nodev + 1.0)["chance_p_best"], 0.0)
+        self.assertEqual(self.chance((0.5,), 1.0, nodev=self.nodev - 0.5)["chance_p_best"], 1.0)
+
+
 class FromResults(TempDirCase):
     @classmethod
     def setUpClass(cls):
@@ -59,6 +88,12 @@ class FromResults(TempDirCase):
         self.assertLessEqual(float(r["low"]), float(r["factor"]))
         self.assertLessEqual(float(r["factor"]), float(r["high"]))
         self.assertLessEqual(float(r["rms"]), float(r["rms_unscaled"]))
+
+    def test_the_chance_figures_are_shares_and_an_interval(self):
+        r = self.rows[0]
+        for key in ("chance_p_factor", "chance_p_rms", "chance_p_best"):
+            self.assertTrue(0.0 <= float(r[key]) <= 1.0, key)
+        self.assertLess(float(r["chance_low"]), float(r["chance_high"]))
 
     def test_the_figure_is_drawn(self):
         assert_image(self, self.tmp / "suite" / "analysis" / "nodev_factor.png")

@@ -11,6 +11,8 @@ from . import paper_2020, stats, style, tables
 FACTORS = np.round(np.arange(0.50, 1.5001, 0.005), 3)
 RESAMPLES = 1000
 SEED = 1
+#: Pairs of simulated studies in the test of chance alone.
+CHANCE_STUDIES = 2000
 
 
 def superiority(a, b):
@@ -29,6 +31,34 @@ def fit_factor(nodev, runs, targets, factors=FACTORS):
         errors += np.min([(a - t) ** 2 for t in target], axis=0)
     i = int(np.argmin(errors))
     return float(factors[i]), float(np.sqrt(errors[i] / len(targets)))
+
+
+def chance(nodev, runs, targets, factor, rms_unscaled, rng, studies=CHANCE_STUDIES):
+    """How often chance alone gives the observed fit: pairs of studies of the paper's size drawn
+    from morphodev's runs (with replacement), the second in the role of the paper (its A given
+    in both directions where the paper gives no direction). Returns the share of pairs whose
+    fitted factor is at most factor, the share whose difference at factor 1 is at least
+    rms_unscaled, the 2.5 and 97.5 percentiles of the fitted factor, and the share of the
+    second studies whose best NoDev run is at most the paper's best NoDev individual."""
+    fitted, unscaled, best = [], [], []
+    for _ in range(studies):
+        own_nodev = rng.choice(nodev, paper_2020.RUNS)
+        own = {c: rng.choice(v, paper_2020.RUNS) for c, v in runs.items()}
+        other_nodev = rng.choice(nodev, paper_2020.RUNS)
+        best.append(other_nodev.max())
+        other = {}
+        for c, v in runs.items():
+            a = superiority(rng.choice(v, paper_2020.RUNS), other_nodev)
+            other[c] = (a,) if len(targets[c]) == 1 else (a, 1 - a)
+        fitted.append(fit_factor(own_nodev, own, other)[0])
+        unscaled.append(fit_factor(own_nodev, own, other, factors=[1.0])[1])
+    fitted = np.asarray(fitted)
+    low, high = np.percentile(fitted, [2.5, 97.5])
+    return {"chance_p_factor": float(np.mean(fitted <= factor + 1e-9)),
+            "chance_p_rms": float(np.mean(np.asarray(unscaled) >= rms_unscaled - 1e-9)),
+            "chance_low": float(low), "chance_high": float(high),
+            "chance_p_best": float(np.mean(np.asarray(best)
+                                           <= paper_2020.BEST_INDIVIDUAL["nodev"]))}
 
 
 def nodev_factor(experiments):
@@ -54,6 +84,7 @@ def nodev_factor(experiments):
     summary = {"factor": factor, "low": float(low), "high": float(high), "rms": rms,
                "rms_unscaled": fit_factor(nodev, runs, targets, factors=[1.0])[1],
                "nodev_best_scaled": factor * float(nodev.max()), "conditions": len(targets)}
+    summary.update(chance(nodev, runs, targets, factor, summary["rms_unscaled"], rng))
     rows = [{"condition": c, "label": style.label(c), "A": superiority(runs[c], nodev),
              "A_scaled": superiority(runs[c], factor * nodev),
              "paper_A": "/".join(f"{t:.4g}" for t in targets[c])} for c in targets]
@@ -70,6 +101,15 @@ def nodev_factor_markdown(summary, table):
              f"Root-mean-square difference from the paper's A: {summary['rms']:.3f} "
              f"(NoDev as run: {summary['rms_unscaled']:.3f}). NoDev's best run times the "
              f"factor: {summary['nodev_best_scaled']:.3f} m.", "",
+             f"Chance alone: of {CHANCE_STUDIES} pairs of studies of the paper's size drawn from "
+             f"morphodev's runs, the second in the paper's role, "
+             f"{100 * summary['chance_p_factor']:.1f} % give a factor of at most "
+             f"{summary['factor']:.3f} (95 % of them lie in [{summary['chance_low']:.3f}, "
+             f"{summary['chance_high']:.3f}]) and {100 * summary['chance_p_rms']:.1f} % a "
+             f"difference at factor 1 of at least {summary['rms_unscaled']:.3f}; in "
+             f"{100 * summary['chance_p_best']:.1f} % the best NoDev run of the second is at "
+             f"most the paper's best NoDev individual "
+             f"({paper_2020.BEST_INDIVIDUAL['nodev']:.2f} m).", "",
              "| condition | A, NoDev as run | A, NoDev x factor | paper A |", "|---|---|---|---|"]
     for _, r in table.iterrows():
         lines.append(f"| {r['label']} | {r['A']:.2f} | {r['A_scaled']:.2f} | {r['paper_A']} |")
@@ -79,7 +119,9 @@ def nodev_factor_markdown(summary, table):
 def write_nodev_factor(summary, table, out_dir):
     """Writes nodev_factor.md and .csv (the summary repeated on every row); returns the paths."""
     csv_table = table.assign(**{key: summary[key]
-                                for key in ("factor", "low", "high", "rms", "rms_unscaled")})
+                                for key in ("factor", "low", "high", "rms", "rms_unscaled",
+                                            "chance_p_factor", "chance_p_rms", "chance_low",
+                                            "chance_high", "chance_p_best")})
     _, paths = tables.write_markdown_and_csv("nodev_factor", nodev_factor_markdown(summary, table),
                                              csv_table, out_dir)
     return paths

@@ -24,6 +24,9 @@ PUBLISHED = {
     "mr_120": (None, None, "not significant"),
 }
 
+#: The best individual the paper reports over a condition's 20 runs (m).
+BEST_INDIVIDUAL = {"nodev": 1.78, "growth_60": 2.14}
+
 
 def published_superiority(condition):
     """The paper's effect as probabilities of superiority over NoDev, A = U / (20 x 20) for the
