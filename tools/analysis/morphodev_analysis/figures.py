@@ -83,7 +83,7 @@ def family_curves(experiments, baseline, colours, out_dir):
         cols = min(3, len(members))
         rows = -(-len(members) // cols)
         fig, axes = plt.subplots(rows, cols, figsize=(3.0 * cols, 2.5 * rows), sharex=True,
-                                 sharey=True, squeeze=False)
+                                 sharey=True, squeeze=False, layout="constrained")
         for ax, exp in zip(axes.flat, members):
             for e in ([base] if base is not None else []) + [exp]:
                 _median_band(ax, e, colours[e.name], 1.2)
