@@ -421,3 +421,26 @@ TEST_CASE("multineat 2018: the dynamic threshold stops at min_compat_threshold 0
     REQUIRE(pop.compat_threshold() == floor);
   }
 }
+
+TEST_CASE("multineat 2018: dynamic_compatibility false keeps the threshold") {
+  // MultiNEAT 2018 tests every child against its species' copy of the parameters from the
+  // species' founding: in effect a fixed threshold, which dynamic_compatibility false gives.
+  for (bool dynamic : {false, true}) {
+    NeatParameters p;
+    p.population_size = 20;
+    p.compat_threshold = 2.0;
+    p.compat_threshold_modifier = 0.1;
+    p.min_species = p.max_species = 1000;  // always too few species
+    p.dynamic_compatibility = dynamic;
+    Population pop(p, 3, 1, 7);
+    for (int g = 0; g < 5; ++g) {
+      for (std::size_t i = 0; i < 20; ++i) pop.set_fitness(i, 1.0 + 0.01 * i);
+      pop.epoch();
+    }
+    if (dynamic) {
+      REQUIRE(pop.compat_threshold() < 2.0);
+    } else {
+      REQUIRE(pop.compat_threshold() == 2.0);
+    }
+  }
+}
