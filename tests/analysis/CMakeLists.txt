@@ -5,7 +5,7 @@ set(analysis_env
     "MORPHODEV_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
 
 foreach(module statistics figures partial_results bad_input replay network study_data engines
-               cost nodev_factor)
+               cost nodev_factor multineat_compare)
   add_test(NAME analysis:${module}
            COMMAND ${MORPHODEV_ANALYSIS_PYTHON} -m unittest -v test_${module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

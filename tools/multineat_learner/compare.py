@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""Sets runs made with multineat_learner beside morphodev's runs of the same conditions.
+
+    tools/multineat_learner/compare.py results/paper_2020_multineat results/paper_2020
+
+For each condition folder of the first (CONDITION/seed-NN.csv) that the second has too
+(CONDITION/summary.csv, CONDITION/run-NN/generations.csv): the final best fitness of both
+learners, the two-sided Mann-Whitney test and the effect size A of MultiNEAT's runs against
+morphodev's, and the population over generations 150-299 (median number of species, median of
+each run's population median and mean as shares of its best). With NoDev and Growth-60 in the
+first folder, also Growth-60 against NoDev within MultiNEAT's runs.
+"""
+
+import glob
+import os
+import sys
+
+import numpy as np
+import pandas as pd
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis"))
+from morphodev_analysis import stats  # noqa: E402
+
+LATE = slice(150, 300)  # generations 150-299
+
+
+def late_population(runs):
+    """(species, median/best, mean/best): medians over runs of each run's late medians."""
+    return (float(np.median(np.concatenate([r.species.values[LATE] for r in runs]))),
+            float(np.median([(r["median"] / r.best).values[LATE].mean() for r in runs])),
+            float(np.median([(r["mean"] / r.best).values[LATE].mean() for r in runs])))
+
+
+def read(multineat_dir, morphodev_dir, condition):
+    """(MultiNEAT runs, their finals, morphodev runs, their finals)."""
+    mn = [pd.read_csv(f) for f in sorted(glob.glob(os.path.join(multineat_dir, condition,
+                                                               "seed-*.csv")))]
+    md = [pd.read_csv(f) for f in sorted(glob.glob(os.path.join(morphodev_dir, condition, "run-*",
+                                                               "generations.csv")))]
+    finals = pd.read_csv(os.path.join(morphodev_dir, condition, "summary.csv")).final_best.values
+    return mn, np.array([r.best.values[-1] for r in mn]), md, finals
+
+
+def describe(x):
+    q25, q50, q75 = np.percentile(x, [25, 50, 75])
+    return f"n {len(x)}, median {q50:.3f} [{q25:.3f}, {q75:.3f}], range {x.min():.3f}-{x.max():.3f}"
+
+
+def test(a, b):
+    u, p, method = stats.mann_whitney(a, b)
+    effect, low, high = stats.superiority(a, b)
+    return f"U {u:.0f}, p {p:.3f} ({method}), A {effect:.2f} [{low:.2f}, {high:.2f}]"
+
+
+def main(argv):
+    if len(argv) != 3:
+        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+        return 2
+    multineat_dir, morphodev_dir = argv[1], argv[2]
+    finals = {}
+    for path in sorted(glob.glob(os.path.join(multineat_dir, "*", "seed-*.csv"))):
+        condition = os.path.basename(os.path.dirname(path))
+        if condition in finals or not os.path.isfile(os.path.join(morphodev_dir, condition,
+                                                                  "summary.csv")):
+            continue
+        mn, mn_finals, md, md_finals = read(multineat_dir, morphodev_dir, condition)
+        finals[condition] = mn_finals
+        print(f"{condition}: MultiNEAT {describe(mn_finals)}; morphodev {describe(md_finals)}")
+        print(f"  MultiNEAT against morphodev: {test(mn_finals, md_finals)}")
+        for name, runs in (("MultiNEAT", mn), ("morphodev", md)):
+            species, median_share, mean_share = late_population(runs)
+            print(f"  {name}, generations 150-299: species {species:.0f}, population median "
+                  f"{median_share:.2f} and mean {mean_share:.2f} of the best")
+    if "nodev" in finals and "growth_60" in finals:
+        print(f"growth_60 against nodev, MultiNEAT: {test(finals['growth_60'], finals['nodev'])}")
+    return 0 if finals else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
