@@ -60,3 +60,6 @@ class Compare(TempDirCase):
     def test_nothing_to_compare_exits_1_and_bad_arguments_2(self):
         self.assertEqual(self.compare(self.tmp / "md", self.tmp / "md").returncode, 1)
         self.assertEqual(self.compare(self.tmp / "mn").returncode, 2)
+
+    def test_the_papers_effect_sizes_are_set_against_multineats_nodev(self):
+        self.assertIn("paper's effect sizes against MultiNEAT's nodev (1 conditions", self.result.stdout)

@@ -8,7 +8,9 @@ For each condition folder of the first (CONDITION/seed-NN.csv) that the second h
 learners, the two-sided Mann-Whitney test and the effect size A of MultiNEAT's runs against
 morphodev's, and the population over generations 150-299 (median number of species, median of
 each run's population median and mean as shares of its best). With NoDev and Growth-60 in the
-first folder, also Growth-60 against NoDev within MultiNEAT's runs.
+first folder, also Growth-60 against NoDev within MultiNEAT's runs; with NoDev, also how far
+the paper's effect sizes are from the second folder's conditions against MultiNEAT's NoDev
+(root-mean-square difference, and the factor on that NoDev that fits best: analysis.md).
 """
 
 import glob
@@ -19,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis"))
-from morphodev_analysis import stats  # noqa: E402
+from morphodev_analysis import nodev_factor, paper_2020, stats  # noqa: E402
 
 LATE = slice(150, 300)  # generations 150-299
 
@@ -71,6 +73,18 @@ def main(argv):
             species, median_share, mean_share = late_population(runs)
             print(f"  {name}, generations 150-299: species {species:.0f}, population median "
                   f"{median_share:.2f} and mean {mean_share:.2f} of the best")
+    if "nodev" in finals:
+        runs, targets = {}, {}
+        for condition in paper_2020.PUBLISHED:
+            summary = os.path.join(morphodev_dir, condition, "summary.csv")
+            if paper_2020.published_superiority(condition) and os.path.isfile(summary):
+                runs[condition] = pd.read_csv(summary).final_best.values
+                targets[condition] = paper_2020.published_superiority(condition)
+        if targets:
+            _, rms = nodev_factor.fit_factor(finals["nodev"], runs, targets, [1.0])
+            factor, fitted = nodev_factor.fit_factor(finals["nodev"], runs, targets)
+            print(f"paper's effect sizes against MultiNEAT's nodev ({len(targets)} conditions of "
+                  f"{morphodev_dir}): rms difference {rms:.3f}; factor {factor:.3f} (rms {fitted:.3f})")
     if "nodev" in finals and "growth_60" in finals:
         print(f"growth_60 against nodev, MultiNEAT: {test(finals['growth_60'], finals['nodev'])}")
     return 0 if finals else 1
