@@ -28,3 +28,6 @@ target_link_libraries(multineat PUBLIC Boost::boost)
 
 add_executable(multineat_learner multineat_learner.cpp)
 target_link_libraries(multineat_learner PRIVATE multineat morphodev::core)
+
+add_executable(multineat_check_networks multineat_check_networks.cpp)
+target_link_libraries(multineat_check_networks PRIVATE multineat morphodev::core)
