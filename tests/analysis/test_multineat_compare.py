@@ -33,6 +33,10 @@ class Compare(TempDirCase):
                 curve(rng, final + 0.5).to_csv(run / "generations.csv", index=False)
             pd.DataFrame({"run": range(1, 7), "final_best": finals + 0.5}).to_csv(
                 cls.tmp / "md" / condition / "summary.csv", index=False)
+        # A complete condition of morphodev's only: the paper's table needs 20 runs.
+        (cls.tmp / "md" / "growth_80").mkdir()
+        pd.DataFrame({"run": range(1, 21), "final_best": rng.uniform(1.0, 2.0, 20)}).to_csv(
+            cls.tmp / "md" / "growth_80" / "summary.csv", index=False)
         cls.result = cls.compare(cls.tmp / "mn", cls.tmp / "md")
 
     @staticmethod

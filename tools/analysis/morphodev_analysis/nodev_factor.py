@@ -33,6 +33,17 @@ def fit_factor(nodev, runs, targets, factors=FACTORS):
     return float(factors[i]), float(np.sqrt(errors[i] / len(targets)))
 
 
+def paper_targets(finals):
+    """(runs, targets): the conditions of finals ({condition: final fitness of each run}) that
+    the paper gives A for and that have the paper's number of runs, with the paper's A."""
+    runs, targets = {}, {}
+    for name in sorted(paper_2020.PUBLISHED, key=style.sort_key):
+        target = paper_2020.published_superiority(name)
+        if target and name in finals and len(finals[name]) == paper_2020.RUNS:
+            runs[name], targets[name] = finals[name], target
+    return runs, targets
+
+
 def chance(nodev, runs, targets, factor, rms_unscaled, rng, studies=CHANCE_STUDIES):
     """How often chance alone gives the observed fit: pairs of studies of the paper's size drawn
     from morphodev's runs (with replacement), the second in the role of the paper (its A given
@@ -68,11 +79,7 @@ def nodev_factor(experiments):
     if "nodev" not in by_name or len(by_name["nodev"].summary) != paper_2020.RUNS:
         return None
     nodev = by_name["nodev"].final_best()
-    runs, targets = {}, {}
-    for name in sorted(paper_2020.PUBLISHED, key=style.sort_key):
-        target = paper_2020.published_superiority(name)
-        if target and name in by_name and len(by_name[name].summary) == paper_2020.RUNS:
-            runs[name], targets[name] = by_name[name].final_best(), target
+    runs, targets = paper_targets({name: e.final_best() for name, e in by_name.items()})
     if len(targets) < 2:
         return None
     factor, rms = fit_factor(nodev, runs, targets)
