@@ -4,8 +4,8 @@
     tools/multineat_learner/compare.py results/paper_2020_multineat results/paper_2020
 
 For each condition of the second (a results folder, read as `morphodev analyze` reads it) that
-the first has runs of (CONDITION/seed-NN.csv): the final best fitness of both learners, the two-sided Mann-Whitney test and the effect size A of MultiNEAT's runs against
-morphodev's, and the population over generations 150-299 (median number of species, median of
+the first has runs of (CONDITION/seed-NN.csv): the final best fitness of both learners, the
+two-sided Mann-Whitney test and the effect size A of MultiNEAT's runs against morphodev's, and the population over generations 150-299 (median number of species, median of
 each run's population median and mean as shares of its best). With NoDev and Growth-60 in the
 first folder, also Growth-60 against NoDev within MultiNEAT's runs; with NoDev, also how far
 the paper's effect sizes are from the second folder's complete conditions against MultiNEAT's
@@ -59,21 +59,23 @@ def main(argv):
             continue
         mn = [pd.read_csv(f) for f in paths]
         md = list(morphodev[condition].generations.values())
-        finals[condition] = np.array([r.best.values[-1] for r in mn])
+        mn_finals = finals[condition] = np.array([r.best.values[-1] for r in mn])
         md_finals = morphodev[condition].final_best()
-        print(f"{condition}: MultiNEAT {describe(finals[condition])}; morphodev {describe(md_finals)}")
-        print(f"  MultiNEAT against morphodev: {test(finals[condition], md_finals)}")
+        print(f"{condition}: MultiNEAT {describe(mn_finals)}; morphodev {describe(md_finals)}")
+        print(f"  MultiNEAT against morphodev: {test(mn_finals, md_finals)}")
         for name, runs in (("MultiNEAT", mn), ("morphodev", md)):
             species, median_share, mean_share = late_population(runs)
             print(f"  {name}, generations 150-299: species {species:.0f}, population median "
                   f"{median_share:.2f} and mean {mean_share:.2f} of the best")
     if "nodev" in finals:
-        runs, targets = nodev_factor.paper_targets({c: e.final_best() for c, e in morphodev.items()})
+        runs, targets = nodev_factor.paper_targets(
+            {c: e.final_best() for c, e in morphodev.items()})
         if targets:
             _, rms = nodev_factor.fit_factor(finals["nodev"], runs, targets, [1.0])
             factor, fitted = nodev_factor.fit_factor(finals["nodev"], runs, targets)
             print(f"paper's effect sizes against MultiNEAT's nodev ({len(targets)} conditions of "
-                  f"{morphodev_dir}): rms difference {rms:.3f}; factor {factor:.3f} (rms {fitted:.3f})")
+                  f"{morphodev_dir}): rms difference {rms:.3f}; factor {factor:.3f} "
+                  f"(rms {fitted:.3f})")
     if "nodev" in finals and "growth_60" in finals:
         print(f"growth_60 against nodev, MultiNEAT: {test(finals['growth_60'], finals['nodev'])}")
     return 0 if finals else 1
