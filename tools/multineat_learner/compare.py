@@ -5,8 +5,9 @@
 
 For each condition of the second (a results folder, read as `morphodev analyze` reads it) that
 the first has runs of (CONDITION/seed-NN.csv): the final best fitness of both learners, the
-two-sided Mann-Whitney test and the effect size A of MultiNEAT's runs against morphodev's, and the population over generations 150-299 (median number of species, median of
-each run's population median and mean as shares of its best). With NoDev and Growth-60 in the
+two-sided Mann-Whitney test and the effect size A of MultiNEAT's runs against morphodev's, and
+the population over generations 150-299 (median number of species, median of each run's
+population median and mean as shares of its best). With NoDev and Growth-60 in the
 first folder, also Growth-60 against NoDev within MultiNEAT's runs; with NoDev, also how far
 the paper's effect sizes are from the second folder's complete conditions against MultiNEAT's
 NoDev (root-mean-square difference, and the factor on that NoDev that fits best: analysis.md).
