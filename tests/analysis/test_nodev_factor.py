@@ -26,6 +26,26 @@ class FitFactor(TempDirCase):
         self.assertEqual(one, both)
 
 
+class VerdictsAtFactor(TempDirCase):
+    nodev = np.linspace(1.0, 2.0, 20)
+
+    def test_a_condition_below_nodev_by_the_factor_is_level_with_nodev_at_it(self):
+        finals = {"nodev": self.nodev, "mr_100": 0.7 * self.nodev}
+        row = nodev_factor.verdicts_at_factor(finals, 0.7).iloc[0]
+        self.assertEqual(row["verdict"], "worse than NoDev")
+        self.assertLess(row["p"], 0.05)
+        self.assertEqual(row["verdict_scaled"], "not significant")
+        self.assertAlmostEqual(row["p_scaled"], 1.0)
+        self.assertEqual(row["paper_verdict"], "not significant")
+        self.assertFalse(row["fitted"])
+
+    def test_conditions_with_fewer_runs_than_the_papers_are_left_out(self):
+        finals = {"nodev": self.nodev, "growth_60": self.nodev[:10], "mr_60": self.nodev}
+        table = nodev_factor.verdicts_at_factor(finals, 1.0)
+        self.assertEqual(list(table["condition"]), ["mr_60"])
+        self.assertTrue(table.iloc[0]["fitted"])
+
+
 class Chance(TempDirCase):
     nodev = np.linspace(1.0, 2.0, 20)
     runs = {"growth_60": np.linspace(1.0, 2.0, 20)}
@@ -62,7 +82,8 @@ class FromResults(TempDirCase):
         rng = np.random.default_rng(3)
         nodev = rng.uniform(1.0, 1.6, 20)
         cls.finals = {"nodev": nodev, "growth_60": rng.uniform(1.1, 1.9, 20),
-                      "growth_80": rng.uniform(1.0, 1.8, 20), "mr_60": rng.uniform(0.9, 1.5, 20)}
+                      "growth_80": rng.uniform(1.0, 1.8, 20), "mr_60": rng.uniform(0.9, 1.5, 20),
+                      "mr_80": rng.uniform(0.8, 1.4, 20)}
         for name, finals in cls.finals.items():
             dev = "development.none" if name == "nodev" else "development.growth"
             synthetic.write_experiment(cls.tmp / "suite" / name, name, list(finals),
@@ -70,6 +91,9 @@ class FromResults(TempDirCase):
         cls.result = run_tool("analyze.py", cls.tmp / "suite")
         with open(cls.tmp / "suite" / "analysis" / "nodev_factor.csv", encoding="utf-8") as f:
             cls.rows = list(csv.DictReader(f))
+        with open(cls.tmp / "suite" / "analysis" / "nodev_factor_verdicts.csv",
+                  encoding="utf-8") as f:
+            cls.verdicts = list(csv.DictReader(f))
 
     def test_exit_code_is_zero(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr)
@@ -94,6 +118,21 @@ class FromResults(TempDirCase):
         for key in ("chance_p_factor", "chance_p_rms", "chance_p_best"):
             self.assertTrue(0.0 <= float(r[key]) <= 1.0, key)
         self.assertLess(float(r["chance_low"]), float(r["chance_high"]))
+
+    def test_verdicts_cover_every_complete_condition_and_mark_the_fitted_ones(self):
+        self.assertEqual([(r["condition"], r["fitted"]) for r in self.verdicts],
+                         [("growth_60", "True"), ("growth_80", "True"), ("mr_60", "True"),
+                          ("mr_80", "False")])
+
+    def test_verdicts_use_the_papers_test_against_the_scaled_nodev(self):
+        factor = float(self.rows[0]["factor"])
+        nodev = np.round(self.finals["nodev"], 6)
+        for r in self.verdicts:
+            x = np.round(self.finals[r["condition"]], 6)
+            u, _, _ = stats.mann_whitney(x, factor * nodev)
+            self.assertAlmostEqual(float(r["p_scaled"]), stats.normal_cc_p(u, 20, 20), 5)
+            u, _, _ = stats.mann_whitney(x, nodev)
+            self.assertAlmostEqual(float(r["p"]), stats.normal_cc_p(u, 20, 20), 5)
 
     def test_the_figure_is_drawn(self):
         assert_image(self, self.tmp / "suite" / "analysis" / "nodev_factor.png")

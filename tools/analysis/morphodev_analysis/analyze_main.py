@@ -157,8 +157,9 @@ def main(argv=None):
 
     fitted = nodev_factor.nodev_factor(experiments)
     if fitted is not None:
-        written += nodev_factor.write_nodev_factor(*fitted, out_dir)
-        written += figures.nodev_factor(*fitted, colours, out_dir)
+        summary, factor_table, verdicts = fitted
+        written += nodev_factor.write_nodev_factor(summary, factor_table, verdicts, out_dir)
+        written += figures.nodev_factor(summary, factor_table, colours, out_dir)
     cost_paths = cost.write_cost(experiments, out_dir)
     if not cost_paths:
         notes.append("no evaluations, reused_evaluations and wall_s in generations.csv: no cost table")

@@ -72,14 +72,40 @@ def chance(nodev, runs, targets, factor, rms_unscaled, rng, studies=CHANCE_STUDI
                                            <= paper_2020.BEST_INDIVIDUAL["nodev"]))}
 
 
+def verdicts_at_factor(finals, factor, alpha=0.05):
+    """The paper's verdict against NoDev beside morphodev's by the paper's test (normal_cc_p),
+    with NoDev as run and with NoDev x factor: one row per condition of finals ({condition:
+    final fitness of each run}, NoDev's included) that has the paper's number of runs. fitted:
+    whether the paper gives A for it, so that the factor was fitted on it."""
+    nodev = np.asarray(finals["nodev"], float)
+    rows = []
+    for name in sorted(paper_2020.PUBLISHED, key=style.sort_key):
+        if name not in finals or len(finals[name]) != paper_2020.RUNS:
+            continue
+        x = np.asarray(finals[name], float)
+        row = {"condition": name, "label": style.label(name),
+               "paper_verdict": paper_2020.PUBLISHED[name][2],
+               "fitted": bool(paper_2020.published_superiority(name))}
+        for suffix, base in (("", nodev), ("_scaled", factor * nodev)):
+            u, _, _ = stats.mann_whitney(x, base)
+            p = stats.normal_cc_p(u, len(x), len(base))
+            row["p" + suffix] = p
+            row["verdict" + suffix] = stats.verdict(p, np.median(x), np.median(base), u, len(x),
+                                                    len(base), alpha, "NoDev")
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def nodev_factor(experiments):
-    """(summary dict, per-condition DataFrame), or None without NoDev and two complete
-    conditions the paper gives A for. Complete: the paper's number of runs."""
+    """(summary dict, per-condition DataFrame, verdicts_at_factor DataFrame), or None without
+    NoDev and two complete conditions the paper gives A for. Complete: the paper's number of
+    runs."""
     by_name = {e.name: e for e in experiments}
     if "nodev" not in by_name or len(by_name["nodev"].summary) != paper_2020.RUNS:
         return None
     nodev = by_name["nodev"].final_best()
-    runs, targets = paper_targets({name: e.final_best() for name, e in by_name.items()})
+    finals = {name: e.final_best() for name, e in by_name.items()}
+    runs, targets = paper_targets(finals)
     if len(targets) < 2:
         return None
     factor, rms = fit_factor(nodev, runs, targets)
@@ -95,11 +121,12 @@ def nodev_factor(experiments):
     rows = [{"condition": c, "label": style.label(c), "A": superiority(runs[c], nodev),
              "A_scaled": superiority(runs[c], factor * nodev),
              "paper_A": "/".join(f"{t:.4g}" for t in targets[c])} for c in targets]
-    return summary, pd.DataFrame(rows)
+    return summary, pd.DataFrame(rows), verdicts_at_factor(finals, factor)
 
 
-def nodev_factor_markdown(summary, table):
-    """The factor, its interval, and each condition's A as run, scaled and in the paper."""
+def nodev_factor_markdown(summary, table, verdicts):
+    """The factor, its interval, each condition's A as run, scaled and in the paper, and the
+    verdicts by the paper's test at the factor."""
     lines = [f"The factor on NoDev's final fitness whose effect sizes come closest to the paper's "
              f"(least squares over {summary['conditions']} conditions; for a condition whose "
              f"direction the paper does not give, the closer of its two values): "
@@ -120,15 +147,29 @@ def nodev_factor_markdown(summary, table):
              "| condition | A, NoDev as run | A, NoDev x factor | paper A |", "|---|---|---|---|"]
     for _, r in table.iterrows():
         lines.append(f"| {r['label']} | {r['A']:.2f} | {r['A_scaled']:.2f} | {r['paper_A']} |")
+    lines += ["", f"Verdicts against NoDev by the paper's test (normal approximation with "
+              f"continuity correction, p < 0.05), NoDev as run and NoDev x "
+              f"{summary['factor']:.3f}; the factor was fitted on the conditions marked *fitted*, "
+              f"the others test it (the paper gives their verdict only):", "",
+              "| condition | the paper | p, NoDev as run | verdict | p, NoDev x factor | verdict "
+              "| |", "|---|---|---|---|---|---|---|"]
+    for _, r in verdicts.iterrows():
+        lines.append(f"| {r['label']} | {r['paper_verdict']} | {r['p']:.4f} | {r['verdict']} | "
+                     f"{r['p_scaled']:.4f} | {r['verdict_scaled']} | "
+                     f"{'fitted' if r['fitted'] else ''} |")
     return "\n".join(lines) + "\n"
 
 
-def write_nodev_factor(summary, table, out_dir):
-    """Writes nodev_factor.md and .csv (the summary repeated on every row); returns the paths."""
+def write_nodev_factor(summary, table, verdicts, out_dir):
+    """Writes nodev_factor.md, nodev_factor.csv (the summary repeated on every row) and
+    nodev_factor_verdicts.csv; returns the paths."""
     csv_table = table.assign(**{key: summary[key]
                                 for key in ("factor", "low", "high", "rms", "rms_unscaled",
                                             "chance_p_factor", "chance_p_rms", "chance_low",
                                             "chance_high", "chance_p_best")})
-    _, paths = tables.write_markdown_and_csv("nodev_factor", nodev_factor_markdown(summary, table),
+    _, paths = tables.write_markdown_and_csv("nodev_factor",
+                                             nodev_factor_markdown(summary, table, verdicts),
                                              csv_table, out_dir)
-    return paths
+    verdicts_path = out_dir / "nodev_factor_verdicts.csv"
+    verdicts.to_csv(verdicts_path, index=False, float_format="%.6g")
+    return paths + [verdicts_path]
