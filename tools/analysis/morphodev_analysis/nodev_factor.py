@@ -33,13 +33,20 @@ def fit_factor(nodev, runs, targets, factors=FACTORS):
     return float(factors[i]), float(np.sqrt(errors[i] / len(targets)))
 
 
+def complete_conditions(finals):
+    """The conditions of finals ({condition: final fitness of each run}) that the paper tests
+    against NoDev and that have the paper's number of runs, in the paper's order."""
+    return [name for name in sorted(paper_2020.PUBLISHED, key=style.sort_key)
+            if name in finals and len(finals[name]) == paper_2020.RUNS]
+
+
 def paper_targets(finals):
-    """(runs, targets): the conditions of finals ({condition: final fitness of each run}) that
-    the paper gives A for and that have the paper's number of runs, with the paper's A."""
+    """(runs, targets): the complete conditions of finals (see complete_conditions) that the
+    paper gives A for, with the paper's A."""
     runs, targets = {}, {}
-    for name in sorted(paper_2020.PUBLISHED, key=style.sort_key):
+    for name in complete_conditions(finals):
         target = paper_2020.published_superiority(name)
-        if target and name in finals and len(finals[name]) == paper_2020.RUNS:
+        if target:
             runs[name], targets[name] = finals[name], target
     return runs, targets
 
@@ -75,13 +82,11 @@ def chance(nodev, runs, targets, factor, rms_unscaled, rng, studies=CHANCE_STUDI
 def verdicts_at_factor(finals, factor, alpha=0.05):
     """The paper's verdict against NoDev beside morphodev's by the paper's test (normal_cc_p),
     with NoDev as run and with NoDev x factor: one row per condition of finals ({condition:
-    final fitness of each run}, NoDev's included) that has the paper's number of runs. fitted:
-    whether the paper gives A for it, so that the factor was fitted on it."""
+    final fitness of each run}, NoDev's included) that is complete (see complete_conditions).
+    fitted: whether the paper gives A for it, so that the factor was fitted on it."""
     nodev = np.asarray(finals["nodev"], float)
     rows = []
-    for name in sorted(paper_2020.PUBLISHED, key=style.sort_key):
-        if name not in finals or len(finals[name]) != paper_2020.RUNS:
-            continue
+    for name in complete_conditions(finals):
         x = np.asarray(finals[name], float)
         row = {"condition": name, "label": style.label(name),
                "paper_verdict": paper_2020.PUBLISHED[name][2],
