@@ -1,13 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <sstream>
 
 #include "morphodev/errors.hpp"
 #include "morphodev/experiment/fitness_cache.hpp"
 #include "morphodev/experiment/runner.hpp"
-#include "morphodev/neat/innovation_database.hpp"
+#include "morphodev/neat/network.hpp"
 #include "morphodev/neat/population.hpp"
-#include "morphodev/neat/rng.hpp"
 #include "test_support.hpp"
 
 using namespace morphodev;
@@ -15,13 +15,6 @@ using namespace morphodev::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-neat::Genome some_genome(std::uint64_t seed) {
-  neat::NeatParameters parameters;
-  neat::InnovationDatabase innovations;
-  neat::Rng rng(seed);
-  return neat::Genome::minimal(2, 3, parameters, innovations, rng);
-}
 
 neat::Genome with_link_weight(const neat::Genome& genome, std::size_t link, double weight,
                               bool enabled) {
@@ -82,39 +75,75 @@ RunOptions quiet(const fs::path& out, int threads, bool reuse) {
 
 }  // namespace
 
-TEST_CASE("the evaluation key follows what the network reads and the morphology") {
-  const neat::Genome genome = some_genome(3);
+TEST_CASE("the evaluation key follows the targets and the morphology") {
+  const std::vector<double> targets{0.25, -0.5, 1.0 / 3.0, 0.0};
   const MorphologyParameters body{{"leg_extension", 0.05}};
-  const EvaluationKey key = evaluation_key(body, genome);
-  CHECK(evaluation_key(body, genome) == key);
-  CHECK(evaluation_key(body, genome).hash == key.hash);
-  // Another weight of an expressed link is another phenotype.
-  const neat::Genome heavier = with_link_weight(genome, 0, genome.links()[0].weight + 0.25, true);
-  CHECK_FALSE(evaluation_key(body, heavier) == key);
-  // The weight of a disabled link is not read by the network.
-  const neat::Genome off_a = with_link_weight(genome, 1, 0.5, false);
-  const neat::Genome off_b = with_link_weight(genome, 1, -0.75, false);
-  CHECK(evaluation_key(body, off_a) == evaluation_key(body, off_b));
-  CHECK_FALSE(evaluation_key(body, off_a) == key);
+  const EvaluationKey key = evaluation_key(body, targets);
+  CHECK(evaluation_key(body, targets) == key);
+  CHECK(evaluation_key(body, targets).hash == key.hash);
+  // One target one bit away is another simulation.
+  std::vector<double> nudged = targets;
+  nudged[2] = std::nextafter(nudged[2], 1.0);
+  CHECK_FALSE(evaluation_key(body, nudged) == key);
+  // So is a sequence one step shorter.
+  CHECK_FALSE(evaluation_key(body, std::vector<double>(targets.begin(), targets.end() - 1)) == key);
   // Another body is another evaluation.
-  CHECK_FALSE(evaluation_key({{"leg_extension", 0.06}}, genome) == key);
-  CHECK_FALSE(evaluation_key({}, genome) == key);
-  // Without neuron biases in the activation, genomes differing only in a bias are one network.
-  neat::Genome biased;
-  for (neat::NeuronGene n : genome.neurons()) {
-    if (n.type == neat::NeuronType::output) n.bias += 0.5;
-    biased.add_neuron(n);
-  }
-  for (const neat::LinkGene& l : genome.links()) biased.add_link(l);
-  CHECK_FALSE(evaluation_key(body, biased) == key);
-  CHECK(evaluation_key(body, biased, false) == evaluation_key(body, genome, false));
+  CHECK_FALSE(evaluation_key({{"leg_extension", 0.06}}, targets) == key);
+  CHECK_FALSE(evaluation_key({}, targets) == key);
+}
+
+TEST_CASE("the key is the network's targets: genomes that set the same targets share it") {
+  const ExperimentConfig config = test_experiment("tiny.json");
+  Evaluator evaluator(config, build_plugins());
+  const MorphologyParameters body = evaluator.morphology_at(3);
+  const RobotInstance robot = evaluator.robot_for(body);
+  const neat::Population population(config.neat, 2, static_cast<int>(robot.controlled.size()), 9);
+  const neat::Genome& genome = population.genomes()[0];
+  const EvaluationKey key = evaluation_key(body, evaluator.control_targets(genome, robot));
+  // A hidden neuron fed by an input but feeding nothing is another phenotype, not another
+  // simulation.
+  neat::Genome dead_end = genome;
+  neat::NeuronGene hidden;
+  hidden.id = 1000;
+  hidden.type = neat::NeuronType::hidden;
+  dead_end.add_neuron(hidden);
+  neat::LinkGene link;
+  link.innovation = 1000;
+  link.from = genome.neurons()[0].id;
+  link.to = hidden.id;
+  link.weight = 0.7;
+  dead_end.add_link(link);
+  REQUIRE(neat::Network(dead_end, false).phenotype() != neat::Network(genome, false).phenotype());
+  CHECK(evaluation_key(body, evaluator.control_targets(dead_end, robot)) == key);
+  // Another weight of an expressed link moves the targets.
+  const neat::Genome heavier = with_link_weight(genome, 0, genome.links()[0].weight + 0.25, true);
+  CHECK_FALSE(evaluation_key(body, evaluator.control_targets(heavier, robot)) == key);
+}
+
+TEST_CASE("control_targets are the targets an evaluation sets") {
+  const ExperimentConfig config = test_experiment("tiny.json");
+  Evaluator evaluator(config, build_plugins());
+  const RobotInstance robot = evaluator.robot_at(0);
+  const neat::Population population(config.neat, 2, static_cast<int>(robot.controlled.size()), 4);
+  struct Recorder : EvaluationObserver {
+    std::vector<double> targets;
+    void on_observation(const RobotInstance&, const Observation&) override {}
+    void on_targets(const std::vector<double>& t) override {
+      targets.insert(targets.end(), t.begin(), t.end());
+    }
+  } recorder;
+  evaluator.evaluate(population.genomes()[1], robot, &recorder);
+  const std::vector<double> targets = evaluator.control_targets(population.genomes()[1], robot);
+  const auto steps = std::lround(config.evaluation.duration / config.controller.control_period);
+  CHECK(targets.size() == robot.controlled.size() * static_cast<std::size_t>(steps));
+  CHECK(targets == recorder.targets);
 }
 
 TEST_CASE("the fitness cache compares bytes on a hit and keeps only recent entries") {
   const MorphologyParameters body{{"leg_extension", 0.0}};
-  const EvaluationKey a = evaluation_key(body, some_genome(1));
-  EvaluationKey b = evaluation_key(body, some_genome(2));
-  FitnessCache cache(42);
+  const EvaluationKey a = evaluation_key(body, {0.1, 0.2});
+  EvaluationKey b = evaluation_key(body, {0.1, 0.3});
+  FitnessCache cache(42, 1);
   cache.insert(a, result_with(1.5));
   REQUIRE(cache.find(a) != nullptr);
   CHECK(cache.find(a)->fitness == 1.5);
@@ -135,9 +164,34 @@ TEST_CASE("the fitness cache compares bytes on a hit and keeps only recent entri
   }
 }
 
+TEST_CASE("the fitness cache keeps an entry for as many generations as it is told") {
+  const MorphologyParameters body{{"leg_extension", 0.0}};
+  const EvaluationKey a = evaluation_key(body, {0.1, 0.2});
+  const EvaluationKey b = evaluation_key(body, {0.1, 0.3});
+  FitnessCache cache(42, 3);
+  cache.insert(a, result_with(1.5));
+  cache.insert(b, result_with(2.5));
+  for (int generation = 0; generation < 3; ++generation) cache.begin_generation();
+  CHECK(cache.size() == 2);  // unused for two generations, begun a third
+  REQUIRE(cache.find(b) != nullptr);  // used again: kept three more generations
+  cache.begin_generation();
+  CHECK(cache.size() == 1);
+  CHECK(cache.find(a) == nullptr);
+  cache.begin_generation();
+  cache.begin_generation();
+  CHECK(cache.find(b)->fitness == 2.5);
+  // What a checkpoint restores goes on ageing from where it was.
+  FitnessCache restored =
+      FitnessCache::from_json(nlohmann::json::parse(cache.to_json().dump()), 42, "", "", 3);
+  for (int generation = 0; generation < 3; ++generation) restored.begin_generation();
+  CHECK(restored.size() == 1);
+  restored.begin_generation();
+  CHECK(restored.size() == 0);
+}
+
 TEST_CASE("the fitness cache survives its checkpoint text exactly") {
   const MorphologyParameters body{{"leg_extension", 0.0}};
-  const EvaluationKey a = evaluation_key(body, some_genome(1));
+  const EvaluationKey a = evaluation_key(body, {0.1, 0.2});
   FitnessCache cache(42);
   const double fitness = 0.1 + 0.2;  // not a short decimal
   cache.insert(a, result_with(fitness));

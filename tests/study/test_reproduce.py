@@ -82,6 +82,20 @@ class Reproduce(unittest.TestCase):
         edit_rows(os.path.join(results, "nodev", "run-01", "generations.csv"), set_wall_time)
         self.assertEqual(self.tool(os.path.join(results, "nodev")).returncode, 0)
 
+    def test_reuse_is_a_cost_reported_not_a_difference(self):
+        results = self.copy()
+        def lower_reuse(rows):
+            for row in rows:
+                row["reused_evaluations"] = "0"
+        edit_rows(os.path.join(results, "nodev", "run-01", "generations.csv"), lower_reuse)
+        with open(os.path.join(self.results, "nodev", "run-01", "generations.csv")) as f:
+            rerun = sum(int(row["reused_evaluations"]) for row in csv.DictReader(f))
+        self.assertGreater(rerun, 0)  # elites of the first generations
+        result = self.tool(os.path.join(results, "nodev"), "--generations", "3")
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertIn(f"reproduced (reused evaluations: published 0, re-run {rerun})",
+                      result.stdout)
+
     def test_too_few_published_generations_is_bad_input(self):
         result = self.tool(self.results, "--generations", "4")
         self.assertEqual(result.returncode, 2)

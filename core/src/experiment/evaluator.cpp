@@ -1,5 +1,6 @@
 #include "morphodev/experiment/evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -46,25 +47,44 @@ EvaluationResult Evaluator::evaluate(const neat::Genome& genome, const RobotInst
   return evaluate_with(*physics_, genome, robot, observer);
 }
 
-EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
-                                          const neat::Genome& genome, const RobotInstance& robot,
-                                          EvaluationObserver* observer) const {
+std::vector<double> Evaluator::control_targets(const neat::Genome& genome,
+                                               const RobotInstance& robot) const {
   const ControllerConfig& controller = config_.controller;
-  PhysicsSettings settings;
-  settings.step = config_.evaluation.physics_step;
-  std::unique_ptr<Simulation> simulation = physics.create(robot, settings);
-  std::shared_ptr<FitnessFunction> fitness =
-      plugins_->create<FitnessFunction>(config_.fitness.plugin, config_.fitness.params);
   neat::Network network(genome, config_.neat.neuron_bias_in_activation);
-  const size_t outputs = robot.controlled.size();
+  const std::size_t outputs = robot.controlled.size();
   if (network.num_outputs() != outputs || network.num_inputs() != 2) {
     throw std::invalid_argument("the genome has " + std::to_string(network.num_inputs()) +
                                 " inputs and " + std::to_string(network.num_outputs()) +
                                 " outputs; the controller needs 2 inputs (sine, bias) and " +
                                 std::to_string(outputs) + " outputs");
   }
-  std::vector<double> targets(outputs, 0.0);
+  std::vector<double> targets(outputs * static_cast<std::size_t>(control_steps_));
   double inputs[2] = {0.0, controller.bias};
+  for (int k = 0; k < control_steps_; ++k) {
+    if (controller.flush_per_step) network.flush();
+    inputs[0] = controller.input_amplitude * std::sin(controller.input_phase_step * k);
+    network.set_inputs(inputs, 2);
+    for (int a = 0; a < controller.activations_per_step; ++a) network.activate();
+    const double* out = network.outputs();
+    for (std::size_t j = 0; j < outputs; ++j) {
+      const TargetRange& range = robot.controlled[j];
+      targets[k * outputs + j] = range.lower + out[j] * (range.upper - range.lower);
+    }
+  }
+  return targets;
+}
+
+EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
+                                          const neat::Genome& genome, const RobotInstance& robot,
+                                          EvaluationObserver* observer) const {
+  const std::vector<double> sequence = control_targets(genome, robot);
+  PhysicsSettings settings;
+  settings.step = config_.evaluation.physics_step;
+  std::unique_ptr<Simulation> simulation = physics.create(robot, settings);
+  std::shared_ptr<FitnessFunction> fitness =
+      plugins_->create<FitnessFunction>(config_.fitness.plugin, config_.fitness.params);
+  const std::size_t outputs = robot.controlled.size();
+  std::vector<double> targets(outputs, 0.0);
 
   EvaluationResult result;
   const Observation& first = simulation->observe();
@@ -78,15 +98,7 @@ EvaluationResult Evaluator::evaluate_with(const PhysicsBackend& physics,
     result.physics_steps += warmup_steps;
   }
   for (int k = 0; k < control_steps_; ++k) {
-    if (controller.flush_per_step) network.flush();
-    inputs[0] = controller.input_amplitude * std::sin(controller.input_phase_step * k);
-    network.set_inputs(inputs, 2);
-    for (int a = 0; a < controller.activations_per_step; ++a) network.activate();
-    const double* out = network.outputs();
-    for (size_t j = 0; j < outputs; ++j) {
-      const TargetRange& range = robot.controlled[j];
-      targets[j] = range.lower + out[j] * (range.upper - range.lower);
-    }
+    std::copy_n(sequence.begin() + k * outputs, outputs, targets.begin());
     simulation->set_targets(targets);
     if (observer != nullptr) observer->on_targets(targets);
     for (int s = 0; s < physics_steps_per_control_; ++s) simulation->step();

@@ -1,12 +1,13 @@
 #include "morphodev/experiment/fitness_cache.hpp"
 
+#include <optional>
+
 #include <tbb/blocked_range.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "morphodev/errors.hpp"
 #include "morphodev/io/number_text.hpp"
-#include "morphodev/neat/network.hpp"
 #include "morphodev/parallel_for.hpp"
 
 namespace morphodev {
@@ -66,16 +67,17 @@ void for_each_index(std::size_t n, const Body& body) {
 
 }  // namespace
 
-EvaluationKey evaluation_key(const MorphologyParameters& morphology, const neat::Genome& genome,
-                             bool neuron_bias) {
+EvaluationKey evaluation_key(const MorphologyParameters& morphology,
+                             const std::vector<double>& targets) {
   EvaluationKey key;
+  key.bytes.reserve(morphology.size() * 24 + 1 + targets.size() * sizeof(double));
   for (const auto& [name, value] : morphology) {
     key.bytes += name;
     key.bytes += '\0';
     key.bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
   }
   key.bytes += '\0';
-  key.bytes += neat::Network(genome, neuron_bias).phenotype();
+  key.bytes.append(reinterpret_cast<const char*>(targets.data()), targets.size() * sizeof(double));
   key.hash = fnv1a(key.bytes);
   return key;
 }
@@ -86,15 +88,19 @@ std::uint64_t evaluation_context_hash(const nlohmann::json& resolved, const std:
                            "evaluation", "morphodev_version"}) {
     if (resolved.contains(part)) context[part] = resolved[part];
   }
+  context["cache_key"] = "morphology, control targets";  // what EvaluationKey holds
   return fnv1a(robot_text, fnv1a(context.dump()));
 }
+
+FitnessCache::FitnessCache(std::uint64_t context, int generations_kept)
+    : context_(context), generations_kept_(generations_kept < 1 ? 1 : generations_kept) {}
 
 const EvaluationResult* FitnessCache::find(const EvaluationKey& key) {
   const auto range = index_.equal_range(key.hash);
   for (auto it = range.first; it != range.second; ++it) {
     Entry& entry = entries_[it->second];
     if (entry.key == key) {
-      entry.used = true;
+      entry.idle = 0;
       return &entry.result;
     }
   }
@@ -104,14 +110,13 @@ const EvaluationResult* FitnessCache::find(const EvaluationKey& key) {
 void FitnessCache::insert(const EvaluationKey& key, const EvaluationResult& result) {
   if (find(key) != nullptr) return;
   index_.emplace(key.hash, entries_.size());
-  entries_.push_back(Entry{key, result, true});
+  entries_.push_back(Entry{key, result, 0});
 }
 
 void FitnessCache::begin_generation() {
   std::vector<Entry> kept;
   for (Entry& entry : entries_) {
-    if (!entry.used) continue;
-    entry.used = false;
+    if (++entry.idle > generations_kept_) continue;
     kept.push_back(std::move(entry));
   }
   entries_ = std::move(kept);
@@ -130,14 +135,15 @@ nlohmann::json FitnessCache::to_json() const {
                        {"fitness", format_double(entry.result.fitness)},
                        {"sane", entry.result.sane},
                        {"physics_steps", entry.result.physics_steps},
-                       {"used", entry.used}});
+                       {"idle", entry.idle}});
   }
   return {{"context", std::to_string(context_)}, {"entries", entries}};
 }
 
 FitnessCache FitnessCache::from_json(const nlohmann::json& j, std::uint64_t context,
-                                     const std::string& file, const std::string& pointer) {
-  FitnessCache cache(context);
+                                     const std::string& file, const std::string& pointer,
+                                     int generations_kept) {
+  FitnessCache cache(context, generations_kept);
   if (!j.is_object() || !j.contains("context") || !j["context"].is_string() ||
       !j.contains("entries") || !j["entries"].is_array()) {
     throw InputError(file, pointer, "expected an object with \"context\" and \"entries\"");
@@ -155,12 +161,12 @@ FitnessCache FitnessCache::from_json(const nlohmann::json& j, std::uint64_t cont
       entry.result.fitness = std::stod(e.at("fitness").get<std::string>());
       entry.result.sane = e.at("sane").get<bool>();
       entry.result.physics_steps = e.at("physics_steps").get<std::int64_t>();
-      entry.used = e.at("used").get<bool>();
+      entry.idle = e.at("idle").get<int>();
     } catch (const InputError&) {
       throw;
     } catch (const std::exception&) {
       throw InputError(file, at,
-                       "expected key (hex), fitness (number text), sane, physics_steps, used");
+                       "expected key (hex), fitness (number text), sane, physics_steps, idle");
     }
     entry.key.hash = fnv1a(entry.key.bytes);
     cache.entries_.push_back(std::move(entry));
@@ -184,10 +190,13 @@ std::vector<EvaluationResult> evaluate_generation(const Evaluator& evaluator,
     return results;
   }
   cache->begin_generation();
-  std::vector<EvaluationKey> keys(n);
-  const bool neuron_bias = evaluator.config().neat.neuron_bias_in_activation;
+  std::vector<std::optional<EvaluationKey>> keys(n);
   for_each_index(n, [&](std::size_t i) {
-    keys[i] = evaluation_key(morphology, genomes[i], neuron_bias);
+    try {
+      keys[i] = evaluation_key(morphology, evaluator.control_targets(genomes[i], robot));
+    } catch (const std::exception&) {
+      // No key: simulated, so that evaluate_guarded() records the failure.
+    }
   });
   // source[i]: the genome whose simulation gives i's result (i itself when simulated).
   std::vector<std::size_t> source(n);
@@ -195,14 +204,18 @@ std::vector<EvaluationResult> evaluate_generation(const Evaluator& evaluator,
   std::vector<std::size_t> simulate;
   for (std::size_t i = 0; i < n; ++i) {
     source[i] = i;
-    if (const EvaluationResult* hit = cache->find(keys[i])) {
+    if (!keys[i]) {
+      simulate.push_back(i);
+      continue;
+    }
+    if (const EvaluationResult* hit = cache->find(*keys[i])) {
       results[i] = *hit;
       cached[i] = true;
       ++reused;
       continue;
     }
     for (std::size_t s : simulate) {
-      if (keys[s] == keys[i]) {
+      if (keys[s] && *keys[s] == *keys[i]) {
         source[i] = s;
         break;
       }
@@ -220,7 +233,7 @@ std::vector<EvaluationResult> evaluate_generation(const Evaluator& evaluator,
   for (std::size_t i = 0; i < n; ++i) {
     if (cached[i]) continue;
     results[i] = results[source[i]];
-    if (source[i] == i) cache->insert(keys[i], results[i]);
+    if (source[i] == i && keys[i]) cache->insert(*keys[i], results[i]);
   }
   return results;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "morphodev/development.hpp"
 #include "morphodev/experiment/config.hpp"
@@ -61,6 +62,13 @@ class Evaluator {
 
   /// The robot at a generation: robot_for(morphology_at(generation)).
   RobotInstance robot_at(int generation) const { return robot_for(morphology_at(generation)); }
+
+  /// The joint targets the genome's network sets at every control step, step after step
+  /// (control steps x the robot's controlled joints). The controller is open-loop (its inputs
+  /// are a sine of the control step and a bias), so these are a function of the genome and the
+  /// robot's target ranges alone, and an evaluation is a function of them and the body.
+  /// @throws std::invalid_argument when the network's inputs or outputs do not fit the robot.
+  std::vector<double> control_targets(const neat::Genome& genome, const RobotInstance& robot) const;
 
   /// Runs one evaluation of the genome on the robot.
   EvaluationResult evaluate(const neat::Genome& genome, const RobotInstance& robot,

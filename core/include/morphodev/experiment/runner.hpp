@@ -49,7 +49,7 @@ struct RunOptions {
   /// Stops every run cleanly after this many new generations, leaving its checkpoint to be
   /// resumed (for batch systems with wall-time limits).
   std::optional<int> stop_after_generations;
-  /// Reuses the result of an evaluation already made in the run (same phenotype, same
+  /// Reuses the result of an evaluation already made in the run (same joint targets, same
   /// morphology) instead of simulating it again; results are identical either way.
   bool reuse_fitness = true;
   /// Runs several runs at once, one per free thread, each generation's evaluations spread too
