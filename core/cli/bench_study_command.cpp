@@ -37,6 +37,7 @@ struct BenchStudyOptions {
   int runs = 0;     // 0: twice the threads
   int threads = 0;  // 0: all cores
   bool reuse = true;
+  int reuse_generations = RunOptions{}.reuse_generations;
   bool concurrent_runs = true;
   bool json = false;
 };
@@ -97,6 +98,7 @@ int bench_study(const BenchStudyOptions& options) {
   run_options.runs = options.runs > 0 ? options.runs : 2 * threads;
   run_options.progress = false;
   run_options.reuse_fitness = options.reuse;
+  run_options.reuse_generations = options.reuse_generations;
   run_options.concurrent_runs = options.concurrent_runs;
   const std::clock_t cpu0 = std::clock();
   const auto start = std::chrono::steady_clock::now();
@@ -121,6 +123,7 @@ int bench_study(const BenchStudyOptions& options) {
                         {"generations", options.generations},
                         {"threads", threads},
                         {"reuse", options.reuse},
+                        {"reuse_generations", options.reuse_generations},
                         {"concurrent_runs", options.concurrent_runs},
                         {"load_average", load[0]},
                         {"genomes", genomes},
@@ -180,6 +183,10 @@ void add_bench_study_command(CLI::App& bench, Action& action) {
       ->capture_default_str();
   command->add_option("--threads", options->threads, kThreadsHelp)->capture_default_str();
   command->add_flag("!--no-reuse", options->reuse, "Simulate every genome");
+  command->add_option("--reuse-generations", options->reuse_generations,
+                      "Generations a result is kept for reuse after its last use")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->add_flag("!--one-run-at-a-time", options->concurrent_runs,
                     "Run the runs one after another, each generation spread on the threads");
   command->add_flag("--json", options->json, "Print one JSON object");

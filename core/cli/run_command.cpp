@@ -107,8 +107,13 @@ void add_run_command(CLI::App& app, Action& action) {
   command->add_flag("--force", arguments->options.force, "Overwrite an existing output folder");
   command->add_flag("--quiet", arguments->quiet, "No progress output");
   command->add_flag("--no-reuse", arguments->no_reuse,
-                    "Simulate every genome, even one whose phenotype the run evaluated on the "
-                    "same body before (results are identical)");
+                    "Simulate every genome, even one whose joint targets the run simulated on "
+                    "the same body before (results are identical)");
+  command->add_option("--reuse-generations", arguments->options.reuse_generations,
+                      "Generations a simulated result is kept for reuse after its last use "
+                      "(results are identical for any value)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->add_flag("--analyze", arguments->analyze,
                     "Afterwards, write the statistics and figures (morphodev analyze)");
   command->callback([arguments, &action] { action = [arguments] { return run(*arguments); }; });

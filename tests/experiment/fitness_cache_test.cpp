@@ -253,3 +253,22 @@ TEST_CASE("runs with and without fitness reuse give identical results") {
   }
   CHECK(reused > 0);  // elites of the constant-body generations
 }
+
+TEST_CASE("the reuse window changes what is simulated, not the results") {
+  const ExperimentConfig config = test_experiment("tiny.json");
+  const fs::path narrow = fresh_folder("reuse-window-1");
+  const fs::path wide = fresh_folder("reuse-window-20");
+  RunOptions one = quiet(narrow, 2, true);
+  one.reuse_generations = 1;
+  RunOptions twenty = quiet(wide, 1, true);
+  twenty.reuse_generations = 20;
+  run_experiment(config, build_plugins(), one);
+  run_experiment(config, build_plugins(), twenty);
+  CHECK(read_text(narrow / "summary.csv") == read_text(wide / "summary.csv"));
+  for (const char* run : {"run-01", "run-02"}) {
+    CHECK(without_reuse_and_wall(narrow / run / "generations.csv") ==
+          without_reuse_and_wall(wide / run / "generations.csv"));
+    CHECK(reused_total(narrow / run / "generations.csv") <=
+          reused_total(wide / run / "generations.csv"));
+  }
+}

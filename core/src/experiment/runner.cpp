@@ -64,9 +64,10 @@ RunSummary summary_of(const neat::Population& population, int run, std::uint64_t
 class RunRunner {
  public:
   RunRunner(const ExperimentConfig& config, const Evaluator& evaluator, const fs::path& out,
-            Progress& progress, std::optional<int> stop_after, std::optional<std::uint64_t> cache)
+            Progress& progress, std::optional<int> stop_after, std::optional<std::uint64_t> cache,
+            int cache_generations)
       : config_(config), evaluator_(evaluator), out_(out), progress_(progress),
-        stop_after_(stop_after), cache_(cache) {}
+        stop_after_(stop_after), cache_(cache), cache_generations_(cache_generations) {}
 
   /// Runs (or resumes, or finds finished) one run; returns its summary, or nothing when it
   /// stopped early (stop_after).
@@ -75,14 +76,14 @@ class RunRunner {
     detail::RunFolderWriter files(out_ / run_folder_name(run), *config_.robot, run, seed);
     std::unique_ptr<neat::Population> population;
     std::optional<FitnessCache> cache;
-    if (cache_) cache.emplace(*cache_);
+    if (cache_) cache.emplace(*cache_, cache_generations_);
     if (const std::optional<result_files::Checkpoint> resumed = files.resume()) {
       population =
           std::make_unique<neat::Population>(neat::Population::restore(resumed->population));
       if (cache && resumed->fitness_cache) {
         cache = FitnessCache::from_json(*resumed->fitness_cache, *cache_,
                                         (out_ / run_folder_name(run) / kCheckpointFile).string(),
-                                        "/fitness_cache");
+                                        "/fitness_cache", cache_generations_);
       }
     } else {
       population = std::make_unique<neat::Population>(
@@ -137,6 +138,7 @@ class RunRunner {
   Progress& progress_;
   std::optional<int> stop_after_;
   std::optional<std::uint64_t> cache_;  // the evaluation context when reusing results
+  int cache_generations_;
 };
 
 /// Refuses to resume when a run folder is damaged (or repairs it with --recover); touches
@@ -307,7 +309,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& given, const PluginRegi
     cache_context = evaluation_context_hash(resolved, robot_text);
   }
   RunRunner runner(config, evaluator, out, progress, options.stop_after_generations,
-                   cache_context);
+                   cache_context, options.reuse_generations);
 
   auto mine = [&](int run) {
     return (!options.only_run || run == *options.only_run) && (run - 1) % ranks == rank;

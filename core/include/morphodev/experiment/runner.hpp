@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "morphodev/experiment/config.hpp"
+#include "morphodev/experiment/fitness_cache.hpp"
 #include "morphodev/plugin_registry.hpp"
 
 namespace morphodev {
@@ -52,6 +53,9 @@ struct RunOptions {
   /// Reuses the result of an evaluation already made in the run (same joint targets, same
   /// morphology) instead of simulating it again; results are identical either way.
   bool reuse_fitness = true;
+  /// With reuse: generations a result is kept after it was last used (FitnessCache). Results
+  /// are identical for any value; more keeps more results in memory and in the checkpoint.
+  int reuse_generations = FitnessCache::kGenerationsKept;
   /// Runs several runs at once, one per free thread, each generation's evaluations spread too
   /// (no core waits at a generation's end); false: one run after another. Same results.
   bool concurrent_runs = true;
