@@ -51,9 +51,10 @@ std::uint64_t evaluation_context_hash(const nlohmann::json& resolved_experiment,
 /// rest), so it holds a few populations' worth of entries and a checkpoint stays small.
 class FitnessCache {
  public:
-  /// How many generations an entry is kept after it was last found or added, by default: 9 of
-  /// 10 targets that come back in the study's runs come back within 5 generations.
-  static constexpr int kGenerationsKept = 5;
+  /// How many generations an entry is kept after it was last found or added, by default. In a
+  /// NoDev run of the study, 20 simulate 6 % fewer genomes than 5 and 10 % fewer than 1, with a
+  /// 1.8 MB checkpoint; 50 save 2 % more for twice the checkpoint (docs/performance.md).
+  static constexpr int kGenerationsKept = 20;
 
   /// An empty cache for evaluations in the given context, keeping entries used in the latest
   /// `generations_kept` (at least 1) generations.
