@@ -31,6 +31,15 @@ neat::Genome with_link_weight(const neat::Genome& genome, std::size_t link, doub
   return copy;
 }
 
+/// The tiny experiment's evaluator, its body at generation 3 and a first population.
+struct TinyGeneration {
+  ExperimentConfig config = test_experiment("tiny.json");
+  Evaluator evaluator{config, build_plugins()};
+  MorphologyParameters body = evaluator.morphology_at(3);
+  RobotInstance robot = evaluator.robot_for(body);
+  neat::Population population{config.neat, 2, static_cast<int>(robot.controlled.size()), 9};
+};
+
 EvaluationResult result_with(double fitness) {
   EvaluationResult r;
   r.fitness = fitness;
@@ -93,11 +102,8 @@ TEST_CASE("the evaluation key follows the targets and the morphology") {
 }
 
 TEST_CASE("the key is the network's targets: genomes that set the same targets share it") {
-  const ExperimentConfig config = test_experiment("tiny.json");
-  Evaluator evaluator(config, build_plugins());
-  const MorphologyParameters body = evaluator.morphology_at(3);
-  const RobotInstance robot = evaluator.robot_for(body);
-  const neat::Population population(config.neat, 2, static_cast<int>(robot.controlled.size()), 9);
+  const TinyGeneration tiny;
+  const auto& [config, evaluator, body, robot, population] = tiny;
   const neat::Genome& genome = population.genomes()[0];
   const EvaluationKey key = evaluation_key(body, evaluator.control_targets(genome, robot));
   // A hidden neuron fed by an input but feeding nothing is another phenotype, not another
@@ -121,10 +127,8 @@ TEST_CASE("the key is the network's targets: genomes that set the same targets s
 }
 
 TEST_CASE("control_targets are the targets an evaluation sets") {
-  const ExperimentConfig config = test_experiment("tiny.json");
-  Evaluator evaluator(config, build_plugins());
-  const RobotInstance robot = evaluator.robot_at(0);
-  const neat::Population population(config.neat, 2, static_cast<int>(robot.controlled.size()), 4);
+  const TinyGeneration tiny;
+  const auto& [config, evaluator, body, robot, population] = tiny;
   struct Recorder : EvaluationObserver {
     std::vector<double> targets;
     void on_observation(const RobotInstance&, const Observation&) override {}
@@ -214,11 +218,8 @@ TEST_CASE("the fitness cache survives its checkpoint text exactly") {
 }
 
 TEST_CASE("a generation's results are the same with and without the cache") {
-  const ExperimentConfig config = test_experiment("tiny.json");
-  Evaluator evaluator(config, build_plugins());
-  const MorphologyParameters body = evaluator.morphology_at(3);
-  const RobotInstance robot = evaluator.robot_for(body);
-  const neat::Population population(config.neat, 2, static_cast<int>(robot.controlled.size()), 9);
+  const TinyGeneration tiny;
+  const auto& [config, evaluator, body, robot, population] = tiny;
   const std::vector<neat::Genome> genomes{population.genomes()[0], population.genomes()[1],
                                           population.genomes()[0]};
   int reused = -1;
