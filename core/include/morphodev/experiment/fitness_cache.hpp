@@ -7,8 +7,8 @@
 /// evaluation and fitness settings: a genome whose targets were simulated on the same body
 /// before gets the same result bit for bit. Elites (species champions copied unchanged) and
 /// children that inherit a parent's phenotype are the usual hits; so are children whose
-/// mutations do not reach the outputs (a link into a path longer than the activations per control
-/// step, a weight behind a saturated output) and lineages that come back to earlier targets.
+/// mutations do not reach the outputs (a gene on a path longer than the network's activations
+/// per control step) and lineages that come back to earlier targets.
 
 #include <cstdint>
 #include <string>
@@ -48,7 +48,7 @@ std::uint64_t evaluation_context_hash(const nlohmann::json& resolved_experiment,
 
 /// Results of one run's recent evaluations, keyed by EvaluationKey. It keeps the entries found
 /// or added during the latest `generations_kept` generations (begin_generation() drops the
-/// rest), so it holds a few populations' worth of entries and a checkpoint stays small.
+/// rest), so it holds a few populations' worth of entries and its checkpoint text is bounded.
 class FitnessCache {
  public:
   /// How many generations an entry is kept after it was last found or added, by default. In a
