@@ -185,7 +185,7 @@ void add_bench_study_command(CLI::App& bench, Action& action) {
   command->add_flag("!--no-reuse", options->reuse, "Simulate every genome");
   command->add_option("--reuse-generations", options->reuse_generations,
                       "Generations a result is kept for reuse after its last use")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   command->add_flag("!--one-run-at-a-time", options->concurrent_runs,
                     "Run the runs one after another, each generation spread on the threads");

@@ -112,7 +112,7 @@ void add_run_command(CLI::App& app, Action& action) {
   command->add_option("--reuse-generations", arguments->options.reuse_generations,
                       "Generations a simulated result is kept for reuse after its last use "
                       "(results are identical for any value)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   command->add_flag("--analyze", arguments->analyze,
                     "Afterwards, write the statistics and figures (morphodev analyze)");

@@ -8,6 +8,11 @@ add_test(NAME experiment:kill_and_resume
           ${CMAKE_CURRENT_SOURCE_DIR}/data/resume.json ${CMAKE_CURRENT_BINARY_DIR}/kill_and_resume)
 set_tests_properties(experiment:kill_and_resume PROPERTIES ENVIRONMENT "MORPHODEV_PLUGIN_PATH=")
 
+# --reuse-generations is checked on the command line (exit code 2, option and range named).
+add_test(NAME experiment:reuse_window_refused
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reuse_window_cli.sh $<TARGET_FILE:morphodev>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.json)
+
 if(MORPHODEV_WITH_MPI)
   # Two MPI ranks on loopback give the same files as one process.
   add_test(NAME experiment:mpi_equals_single_process
