@@ -106,8 +106,8 @@ TEST_CASE("the key is the network's targets: genomes that set the same targets s
   const auto& [config, evaluator, body, robot, population] = tiny;
   const neat::Genome& genome = population.genomes()[0];
   const EvaluationKey key = evaluation_key(body, evaluator.control_targets(genome, robot));
-  // A hidden neuron fed by an input but feeding nothing is another phenotype, not another
-  // simulation.
+  // A hidden neuron fed by an input but feeding nothing is one neuron and one expressed link
+  // more in the network, not another simulation.
   neat::Genome dead_end = genome;
   neat::NeuronGene hidden;
   hidden.id = 1000;
@@ -119,7 +119,8 @@ TEST_CASE("the key is the network's targets: genomes that set the same targets s
   link.to = hidden.id;
   link.weight = 0.7;
   dead_end.add_link(link);
-  REQUIRE(neat::Network(dead_end, false).phenotype() != neat::Network(genome, false).phenotype());
+  REQUIRE(neat::Network(dead_end, false).num_neurons() == neat::Network(genome, false).num_neurons() + 1);
+  REQUIRE(neat::Network(dead_end, false).num_links() == neat::Network(genome, false).num_links() + 1);
   CHECK(evaluation_key(body, evaluator.control_targets(dead_end, robot)) == key);
   // Another weight of an expressed link moves the targets.
   const neat::Genome heavier = with_link_weight(genome, 0, genome.links()[0].weight + 0.25, true);

@@ -74,31 +74,6 @@ Network::Network(const Genome& genome, bool neuron_bias) {
   }
 }
 
-namespace {
-
-template <typename T>
-void append_bytes(std::string& out, const std::vector<T>& values) {
-  const std::size_t n = values.size();
-  out.append(reinterpret_cast<const char*>(&n), sizeof n);
-  out.append(reinterpret_cast<const char*>(values.data()), n * sizeof(T));
-}
-
-}  // namespace
-
-std::string Network::phenotype() const {
-  std::string bytes;
-  bytes.reserve(64 + activation_.size() * 24 + link_from_.size() * 16);
-  bytes.append(reinterpret_cast<const char*>(&num_inputs_), sizeof num_inputs_);
-  bytes.append(reinterpret_cast<const char*>(&num_outputs_), sizeof num_outputs_);
-  append_bytes(bytes, bias_);
-  append_bytes(bytes, function_);
-  append_bytes(bytes, slope_);
-  append_bytes(bytes, link_from_);
-  append_bytes(bytes, link_to_);
-  append_bytes(bytes, link_weight_);
-  return bytes;
-}
-
 void Network::flush() {
   std::fill(activation_.begin(), activation_.end(), 0.0);
   std::fill(sum_.begin(), sum_.end(), 0.0);

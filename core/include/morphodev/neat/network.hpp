@@ -5,7 +5,6 @@
 /// synchronously like MultiNEAT's NeuralNetwork::Activate().
 
 #include <cstddef>
-#include <string>
 #include <vector>
 
 #include "morphodev/neat/genome.hpp"
@@ -41,10 +40,6 @@ class Network {
   std::size_t num_neurons() const { return activation_.size(); }
   /// Expressed (enabled) links.
   std::size_t num_links() const { return link_from_.size(); }
-  /// Everything activate() reads, as bytes: the sizes, each neuron's bias, activation function
-  /// and slope, and the expressed links (from, to, weight) in their summation order. Networks
-  /// with equal phenotypes produce bit-identical activations from the same inputs.
-  std::string phenotype() const;
   /// Activation of neuron `index` (genome order).
   double activation(std::size_t index) const { return activation_.at(index); }
 
