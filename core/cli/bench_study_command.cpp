@@ -2,7 +2,9 @@
 /// `morphodev bench study [--experiment FILE] [--generations N] [--runs R] [--threads T]`:
 /// runs R runs x N generations of a real paper condition with everything on (fitness reuse,
 /// whole runs scheduled on the threads), and from the measured rate predicts the wall time of
-/// the whole study (every experiment of the suite, runs x generations x population).
+/// the whole study (every experiment of the suite, runs x generations x population). By default
+/// the runs are whole (the experiment's generations), one per thread: the reused share grows
+/// over a run, so only whole runs measure it.
 
 #include <unistd.h>
 
@@ -33,8 +35,8 @@ struct BenchStudyOptions {
   std::string experiment = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/nodev.json";
   std::string suite = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/suite.json";
   std::string params;  // JSON object overriding physics parameters
-  int generations = 10;
-  int runs = 0;     // 0: twice the threads
+  int generations = 0;  // 0: the experiment's own
+  int runs = 0;         // 0: one per thread
   int threads = 0;  // 0: all cores
   bool reuse = true;
   int reuse_generations = RunOptions{}.reuse_generations;
@@ -69,8 +71,10 @@ std::string hours(double seconds) {
 }
 
 int bench_study(const BenchStudyOptions& options) {
-  if (options.generations < 1) throw InputError("", "--generations", "at least 1");
-  if (options.runs < 0) throw InputError("", "--runs", "0 (twice the threads) or more");
+  if (options.generations < 0) {
+    throw InputError("", "--generations", "0 (the experiment's own) or more");
+  }
+  if (options.runs < 0) throw InputError("", "--runs", "0 (one per thread) or more");
   if (options.threads < 0) throw InputError("", "--threads", "0 (all cores) or more");
   const PluginRegistry& plugins = PluginRegistry::instance();
   const int threads = worker_threads(options.threads);
@@ -83,7 +87,8 @@ int bench_study(const BenchStudyOptions& options) {
     config.physics.params = plugins.resolve_parameters(PluginKind::kPhysics, config.physics.plugin,
                                                        merged, "--params", "/physics");
   }
-  config.generations = options.generations;
+  const int whole_run = config.generations;
+  if (options.generations > 0) config.generations = options.generations;
   const SuiteConfig suite = load_suite(options.suite, plugins);
   long long study_evaluations = 0;
   for (const ExperimentConfig& e : suite.experiments) {
@@ -95,7 +100,7 @@ int bench_study(const BenchStudyOptions& options) {
                     ("morphodev-bench-study-" + std::to_string(getpid()));
   run_options.force = true;
   run_options.threads = threads;
-  run_options.runs = options.runs > 0 ? options.runs : 2 * threads;
+  run_options.runs = options.runs > 0 ? options.runs : threads;
   run_options.progress = false;
   run_options.reuse_fitness = options.reuse;
   run_options.reuse_generations = options.reuse_generations;
@@ -120,7 +125,8 @@ int bench_study(const BenchStudyOptions& options) {
                         {"physics", config.physics.plugin},
                         {"physics_params", config.physics.params},
                         {"runs", *run_options.runs},
-                        {"generations", options.generations},
+                        {"generations", config.generations},
+                        {"whole_runs", config.generations == whole_run},
                         {"threads", threads},
                         {"reuse", options.reuse},
                         {"reuse_generations", options.reuse_generations},
@@ -146,7 +152,7 @@ int bench_study(const BenchStudyOptions& options) {
   std::printf("bench study: %s (%s), %d runs x %d generations x %d genomes, %d threads, reuse %s, "
               "%s, load average %.1f\n",
               config.name.c_str(), config.physics.plugin.c_str(), *run_options.runs,
-              options.generations, config.neat.population_size, threads,
+              config.generations, config.neat.population_size, threads,
               options.reuse ? "on" : "off",
               options.concurrent_runs ? "runs in parallel" : "one run at a time", load[0]);
   std::printf("genomes %lld, simulated %lld, reused %lld (%.1f %%)\n", genomes, simulated, reused,
@@ -159,9 +165,14 @@ int bench_study(const BenchStudyOptions& options) {
               "cores (cpu time / %d) %s\n",
               suite.name.c_str(), study_evaluations, hours(predicted_wall).c_str(), threads, threads,
               hours(predicted_idle).c_str());
-  std::printf("the reuse share of the first %d generations of one condition stands for the whole "
-              "study; growth conditions reuse nothing while their body changes\n",
-              options.generations);
+  if (config.generations == whole_run) {
+    std::printf("the reuse share of whole runs of one condition stands for the whole study\n");
+  } else {
+    std::printf("the reuse share of the first %d of %d generations of one condition stands for "
+                "the whole study; the share grows over a run, so whole runs (the default "
+                "--generations 0) predict better\n",
+                config.generations, whole_run);
+  }
   return 0;
 }
 
@@ -177,9 +188,10 @@ void add_bench_study_command(CLI::App& bench, Action& action) {
       ->capture_default_str();
   command->add_option("--params", options->params,
                       "JSON object overriding the physics parameters");
-  command->add_option("--generations", options->generations, "Generations per run")
+  command->add_option("--generations", options->generations,
+                      "Generations per run (0: the experiment's own)")
       ->capture_default_str();
-  command->add_option("--runs", options->runs, "Runs (0: twice the threads)")
+  command->add_option("--runs", options->runs, "Runs (0: one per thread)")
       ->capture_default_str();
   command->add_option("--threads", options->threads, kThreadsHelp)->capture_default_str();
   command->add_flag("!--no-reuse", options->reuse, "Simulate every genome");

@@ -30,3 +30,10 @@ add_test(NAME experiment:robot_file_changed
           ${CMAKE_CURRENT_BINARY_DIR}/robot_change)
 set_tests_properties(experiment:robot_file_changed PROPERTIES
   ENVIRONMENT "MORPHODEV_PLUGIN_PATH=;PYTHONDONTWRITEBYTECODE=1")
+
+# bench study runs whole runs by default and its prediction follows from what it measured.
+add_test(NAME experiment:bench_study
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_study_cli_test.py $<TARGET_FILE:morphodev>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.json ${PROJECT_SOURCE_DIR}/experiments/paper_2020/suite.json)
+set_tests_properties(experiment:bench_study PROPERTIES
+  ENVIRONMENT "MORPHODEV_PLUGIN_PATH=;PYTHONDONTWRITEBYTECODE=1" PROCESSORS 2)
