@@ -1,5 +1,6 @@
 """tools/reproduce: a run re-made from its experiment.json and seed matches its published
-generations.csv; a changed number, a missing run and bad input are reported."""
+generations.csv; a changed number (in the first run, or in a later one with --every-run), a
+missing run and bad input are reported."""
 import csv
 import json
 import os
@@ -95,6 +96,28 @@ class Reproduce(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         self.assertIn(f"reproduced (reused evaluations: published 0, re-run {rerun})",
                       result.stdout)
+
+    def test_every_run_checks_the_later_runs_in_order(self):
+        results = self.copy()
+        def nudge_best(rows):
+            rows[2]["best"] = repr(float(rows[2]["best"]) + 1e-9)
+        edit_rows(os.path.join(results, "nodev", "run-02", "generations.csv"), nudge_best)
+        nodev = os.path.join(results, "nodev")
+        self.assertEqual(self.tool(nodev).returncode, 0)  # run 1 only
+        one_job = self.tool(nodev, "--every-run")
+        self.assertEqual(one_job.returncode, 1, one_job.stdout + one_job.stderr)
+        lines = one_job.stdout.splitlines()
+        self.assertEqual(len(lines), 2, one_job.stdout)
+        self.assertIn("run 1 (development.none), 3 generations: reproduced", lines[0])
+        self.assertIn("run 2 (development.none), 3 generations: DIFFERS: generation 2, column best",
+                      lines[1])
+        two_jobs = self.tool(nodev, "--every-run", "--jobs", "2", "--threads", "1")
+        self.assertEqual((two_jobs.returncode, two_jobs.stdout), (1, one_job.stdout))
+
+    def test_a_bad_job_count_is_bad_input(self):
+        result = self.tool(self.results, "--jobs", "0")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--jobs: expected a positive number, got 0", result.stderr)
 
     def test_too_few_published_generations_is_bad_input(self):
         result = self.tool(self.results, "--generations", "4")
