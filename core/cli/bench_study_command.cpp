@@ -34,10 +34,10 @@ namespace fs = std::filesystem;
 struct BenchStudyOptions {
   std::string experiment = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/nodev.json";
   std::string suite = MORPHODEV_SOURCE_DIR "/experiments/paper_2020/suite.json";
-  std::string params;  // JSON object overriding physics parameters
+  std::string params;   // JSON object overriding physics parameters
   int generations = 0;  // 0: the experiment's own
   int runs = 0;         // 0: one per thread
-  int threads = 0;  // 0: all cores
+  int threads = 0;      // 0: all cores
   bool reuse = true;
   int reuse_generations = RunOptions{}.reuse_generations;
   bool concurrent_runs = true;
@@ -89,6 +89,7 @@ int bench_study(const BenchStudyOptions& options) {
   }
   const int whole_run = config.generations;
   if (options.generations > 0) config.generations = options.generations;
+  const bool whole_runs = config.generations == whole_run;
   const SuiteConfig suite = load_suite(options.suite, plugins);
   long long study_evaluations = 0;
   for (const ExperimentConfig& e : suite.experiments) {
@@ -96,8 +97,8 @@ int bench_study(const BenchStudyOptions& options) {
   }
 
   RunOptions run_options;
-  run_options.out = fs::temp_directory_path() /
-                    ("morphodev-bench-study-" + std::to_string(getpid()));
+  run_options.out =
+      fs::temp_directory_path() / ("morphodev-bench-study-" + std::to_string(getpid()));
   run_options.force = true;
   run_options.threads = threads;
   run_options.runs = options.runs > 0 ? options.runs : threads;
@@ -108,7 +109,8 @@ int bench_study(const BenchStudyOptions& options) {
   const std::clock_t cpu0 = std::clock();
   const auto start = std::chrono::steady_clock::now();
   run_experiment(config, plugins, run_options);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   long long genomes = 0, reused = 0;
   count_evaluations(run_options.out, genomes, reused);
@@ -126,7 +128,7 @@ int bench_study(const BenchStudyOptions& options) {
                         {"physics_params", config.physics.params},
                         {"runs", *run_options.runs},
                         {"generations", config.generations},
-                        {"whole_runs", config.generations == whole_run},
+                        {"whole_runs", whole_runs},
                         {"threads", threads},
                         {"reuse", options.reuse},
                         {"reuse_generations", options.reuse_generations},
@@ -149,29 +151,31 @@ int bench_study(const BenchStudyOptions& options) {
     std::cout << report.dump(2) << '\n';
     return 0;
   }
-  std::printf("bench study: %s (%s), %d runs x %d generations x %d genomes, %d threads, reuse %s, "
-              "%s, load average %.1f\n",
-              config.name.c_str(), config.physics.plugin.c_str(), *run_options.runs,
-              config.generations, config.neat.population_size, threads,
-              options.reuse ? "on" : "off",
-              options.concurrent_runs ? "runs in parallel" : "one run at a time", load[0]);
+  std::printf(
+      "bench study: %s (%s), %d runs x %d generations x %d genomes, %d threads, reuse %s, "
+      "%s, load average %.1f\n",
+      config.name.c_str(), config.physics.plugin.c_str(), *run_options.runs, config.generations,
+      config.neat.population_size, threads, options.reuse ? "on" : "off",
+      options.concurrent_runs ? "runs in parallel" : "one run at a time", load[0]);
   std::printf("genomes %lld, simulated %lld, reused %lld (%.1f %%)\n", genomes, simulated, reused,
               100.0 * reused / genomes);
   std::printf("wall %.2f s, cpu %.2f s (%.0f %% of %d threads), %.1f genomes/s\n", wall, cpu,
               100.0 * cpu / wall / threads, threads, per_second);
   std::printf("cpu ms per genome %.2f, per simulation %.2f\n", cpu_ms_per_genome,
               simulated > 0 ? 1000.0 * cpu / simulated : 0.0);
-  std::printf("study (%s): %lld evaluations; predicted wall time at this rate %s; on %d idle "
-              "cores (cpu time / %d) %s\n",
-              suite.name.c_str(), study_evaluations, hours(predicted_wall).c_str(), threads, threads,
-              hours(predicted_idle).c_str());
-  if (config.generations == whole_run) {
+  std::printf(
+      "study (%s): %lld evaluations; predicted wall time at this rate %s; on %d idle "
+      "cores (cpu time / %d) %s\n",
+      suite.name.c_str(), study_evaluations, hours(predicted_wall).c_str(), threads, threads,
+      hours(predicted_idle).c_str());
+  if (whole_runs) {
     std::printf("the reuse share of whole runs of one condition stands for the whole study\n");
   } else {
-    std::printf("the reuse share of the first %d of %d generations of one condition stands for "
-                "the whole study; the share grows over a run, so whole runs (the default "
-                "--generations 0) predict better\n",
-                config.generations, whole_run);
+    std::printf(
+        "the reuse share of the first %d of %d generations of one condition stands for "
+        "the whole study; the share grows over a run, so whole runs (the default "
+        "--generations 0) predict better\n",
+        config.generations, whole_run);
   }
   return 0;
 }
@@ -186,17 +190,17 @@ void add_bench_study_command(CLI::App& bench, Action& action) {
       ->capture_default_str();
   command->add_option("--suite", options->suite, "The study whose time is predicted")
       ->capture_default_str();
-  command->add_option("--params", options->params,
-                      "JSON object overriding the physics parameters");
-  command->add_option("--generations", options->generations,
-                      "Generations per run (0: the experiment's own)")
+  command->add_option("--params", options->params, "JSON object overriding the physics parameters");
+  command
+      ->add_option("--generations", options->generations,
+                   "Generations per run (0: the experiment's own)")
       ->capture_default_str();
-  command->add_option("--runs", options->runs, "Runs (0: one per thread)")
-      ->capture_default_str();
+  command->add_option("--runs", options->runs, "Runs (0: one per thread)")->capture_default_str();
   command->add_option("--threads", options->threads, kThreadsHelp)->capture_default_str();
   command->add_flag("!--no-reuse", options->reuse, "Simulate every genome");
-  command->add_option("--reuse-generations", options->reuse_generations,
-                      "Generations a result is kept for reuse after its last use")
+  command
+      ->add_option("--reuse-generations", options->reuse_generations,
+                   "Generations a result is kept for reuse after its last use")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   command->add_flag("!--one-run-at-a-time", options->concurrent_runs,
